@@ -1,0 +1,104 @@
+// Everything is read and checked here, before anything is written, so that
+// bad input stops the run with existing results untouched.
+
+Info<< "Reading sphProperties\n" << endl;
+IOdictionary sphProperties
+(
+    IOobject
+    (
+        "sphProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    )
+);
+
+Info<< "Reading dropletProperties\n" << endl;
+IOdictionary dropletProperties
+(
+    IOobject
+    (
+        "dropletProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    )
+);
+
+const dropletSet drops(dropletProperties);
+
+const bool adjustTimeStep =
+    runTime.controlDict().getOrDefault<bool>("adjustTimeStep", true);
+const scalar maxCo =
+    runTime.controlDict().getOrDefault<scalar>("maxCo", 0.25);
+const scalar maxDeltaT =
+    runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT);
+if (!(maxCo > 0) || maxCo > 1)
+{
+    FatalIOErrorInFunction(runTime.controlDict())
+        << "Entry 'maxCo' in " << runTime.controlDict().name()
+        << " must be in (0, 1], but is " << maxCo << nl
+        << exit(FatalIOError);
+}
+
+const label logInterval = sphProperties.getOrDefault<label>("logInterval", 1);
+if (logInterval < 1)
+{
+    FatalIOErrorInFunction(sphProperties)
+        << "Entry 'logInterval' in " << sphProperties.name()
+        << " must be >= 1, but is " << logInterval << nl
+        << exit(FatalIOError);
+}
+
+const word cloudName("sphCloud");
+const sphCloudIO cloudIO(runTime, cloudName);
+const bool restarting = cloudIO.found();
+
+// The equation of state gives rho0 for the initial particles
+const scalar rho0 =
+    equationOfState::New(sphProperties.subDict("equationOfState"))->rho0();
+
+sphParticles initialCloud;
+label restartStep = 0;
+scalar restartDeltaT = runTime.deltaTValue();
+if (restarting)
+{
+    Info<< "Reading cloud " << cloudName << " at time "
+        << runTime.timeName() << nl << endl;
+    cloudIO.read(initialCloud, restartStep, restartDeltaT);
+}
+else
+{
+    initialCloud = drops.particles(dropletProperties, mesh, rho0);
+}
+
+sphSystem sph
+(
+    sphProperties,
+    std::move(initialCloud),
+    drops.dx(),
+    mesh.bounds()
+);
+
+if (restarting)
+{
+    sph.restart(restartStep);
+    runTime.setDeltaT(restartDeltaT, false);
+    Info<< "Restart at step " << restartStep << " with "
+        << sph.cloud().size() << " particles" << nl << endl;
+}
+else
+{
+    sph.start();
+}
+
+if (sph.cloud().size() == 0)
+{
+    FatalIOErrorInFunction(dropletProperties)
+        << "No particles in " << dropletProperties.name() << nl
+        << exit(FatalIOError);
+}
+
+const sphVTKWriter vtkWriter(runTime, cloudName);

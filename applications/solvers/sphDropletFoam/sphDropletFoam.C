@@ -1,0 +1,180 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Application
+    sphDropletFoam
+
+Description
+    3D Lagrangian SPH solver for collisions of liquid drops in vacuum, after
+    Acevedo-Malave & Garcia-Sucre (2011): cubic B-spline kernel,
+    Colagrossi-Landrini continuity or number-density SPH, density
+    re-initialisation, XSPH, stress-tensor momentum, internal energy and a
+    Mie-Grueneisen (or Tait) equation of state.
+
+    Input: system/controlDict (endTime, deltaT, writeControl, writeInterval,
+    adjustTimeStep, maxCo, maxDeltaT), constant/sphProperties,
+    constant/dropletProperties and the background mesh constant/polyMesh,
+    which bounds the domain.
+
+    Output at each write time: the lagrangian cloud
+    <time>/lagrangian/sphCloud, VTK/sphCloud_<time>.vtp with VTK/sphCloud.pvd,
+    and the histories postProcessing/energy and postProcessing/conservation.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "polyMesh.H"
+#include "IOdictionary.H"
+
+#include "sphSystem.H"
+#include "dropletSet.H"
+#include "sphCloudIO.H"
+#include "sphVTKWriter.H"
+#include "sphHistory.H"
+
+#include <omp.h>
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "SPH solver for collisions of liquid drops in vacuum"
+    );
+    argList::noParallel();
+    argList::addOption
+    (
+        "threads",
+        "N",
+        "Number of threads (default: OMP_NUM_THREADS or all cores)"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createPolyMesh.H"
+
+    if (args.found("threads"))
+    {
+        omp_set_num_threads(args.get<label>("threads"));
+    }
+    Info<< "Threads: " << omp_get_max_threads() << nl << endl;
+
+    #include "createFields.H"
+
+    // Nothing was written so far: from here on the run writes its results
+    sphHistory history(runTime);
+    history.write(sph.cloud());
+    if (!restarting)
+    {
+        vtkWriter.write(sph.cloud(), sph.pressure());
+    }
+
+    const scalar startTime = runTime.value();
+    const scalar endTime = runTime.endTime().value();
+    const label startStep = sph.stepIndex();
+
+    // First step: the stable step, at most controlDict's deltaT
+    if (adjustTimeStep && !restarting)
+    {
+        runTime.setDeltaT
+        (
+            min(min(sph.stableDeltaT(maxCo), runTime.deltaTValue()), maxDeltaT)
+        );
+    }
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        if (adjustTimeStep && sph.stepIndex() > startStep)
+        {
+            // Grow by at most 20% a step, as OpenFOAM's solvers do
+            runTime.setDeltaT
+            (
+                min
+                (
+                    min(sph.stableDeltaT(maxCo), 1.2*runTime.deltaTValue()),
+                    maxDeltaT
+                )
+            );
+        }
+
+        ++runTime;
+
+        sph.evolve(runTime.deltaTValue());
+
+        const bool writing = runTime.writeTime();
+        const bool logging =
+            writing || (sph.stepIndex() % logInterval == 0) || !runTime.run();
+
+        if (writing)
+        {
+            // Particles in the bounding box but in no cell have left the mesh
+            const sphParticles& cloud = sph.cloud();
+            boolList inMesh(cloud.size());
+            labelList cells(cloud.size());
+            forAll(cloud.x, i)
+            {
+                cells[i] = mesh.findCell(cloud.x[i]);
+                inMesh[i] = (cells[i] >= 0);
+            }
+            if (sph.removeParticles(inMesh, "that left the mesh"))
+            {
+                label k = 0;
+                forAll(inMesh, i)
+                {
+                    if (inMesh[i])
+                    {
+                        cells[k++] = cells[i];
+                    }
+                }
+                cells.setSize(k);
+            }
+
+            const scalarField p(sph.pressure());
+            cloudIO.write
+            (
+                sph.cloud(),
+                p,
+                cells,
+                sph.stepIndex(),
+                runTime.deltaTValue()
+            );
+            vtkWriter.write(sph.cloud(), p);
+            runTime.write();
+        }
+
+        if (logging)
+        {
+            history.write(sph.cloud());
+
+            const scalar elapsed = runTime.elapsedClockTime();
+            const scalar done =
+                (runTime.value() - startTime)/max(endTime - startTime, SMALL);
+            const scalar left =
+                done > 0 ? elapsed*(1 - done)/done : 0;
+
+            Info<< "Time = " << runTime.timeName() << nl << nl
+                << "deltaT = " << runTime.deltaTValue()
+                << "  step = " << sph.stepIndex()
+                << "  nParticles = " << sph.cloud().size()
+                << "  kineticEnergy = " << sph.cloud().kineticEnergy() << " J"
+                << nl
+                << "Progress = " << 100*done << " %"
+                << "  estimated time left = " << left << " s" << nl
+                << "ExecutionTime = " << runTime.elapsedCpuTime() << " s"
+                << "  ClockTime = " << runTime.elapsedClockTime() << " s"
+                << nl << endl;
+        }
+    }
+
+    Info<< "Particles removed: " << sph.nRemoved()
+        << " (mass " << sph.massRemoved() << " kg)" << nl;
+    Info<< "End\n" << endl;
+
+    return 0;
+}

@@ -1,0 +1,99 @@
+#include "MLS.H"
+#include "addToRunTimeSelectionTable.H"
+
+#include <Eigen/Dense>
+#include <vector>
+
+namespace Foam
+{
+namespace densityReinitialisations
+{
+    defineTypeNameAndDebug(MLS, 0);
+    addToRunTimeSelectionTable(densityReinitialisation, MLS, dictionary);
+}
+}
+
+
+Foam::densityReinitialisations::MLS::MLS(const dictionary& dict)
+:
+    densityReinitialisation(dict)
+{}
+
+
+void Foam::densityReinitialisations::MLS::correct
+(
+    const sphParticles& cloud,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel,
+    scalarField& rhoNew
+) const
+{
+    typedef Eigen::Matrix<double, 4, 4> Mat4;
+    typedef Eigen::Matrix<double, 4, 1> Vec4;
+
+    const label n = cloud.size();
+    const scalar W0 = kernel.Wtab(0);
+
+    // Offsets scaled by 1/h keep A well conditioned
+    const scalar invH = 1.0/kernel.h();
+
+    // Moment matrices, self term first
+    std::vector<Mat4, Eigen::aligned_allocator<Mat4>> A(n);
+    for (label i = 0; i < n; ++i)
+    {
+        A[i].setZero();
+        A[i](0, 0) = W0*cloud.mass[i]/cloud.rho[i];
+    }
+
+    neighbours.forEachNeighbour
+    (
+        cloud.x,
+        kernel.rSupport2(),
+        [&](const label i, const label j, const vector& rij, const scalar r2)
+        {
+            const scalar wV = kernel.Wtab(r2)*cloud.mass[j]/cloud.rho[j];
+            const Vec4 b(1, -rij.x()*invH, -rij.y()*invH, -rij.z()*invH);
+            A[i].noalias() += wV*b*b.transpose();
+        }
+    );
+
+    // beta_i = A_i^-1 e1, or Shepard (beta = e1/A00) where A_i is singular
+    std::vector<Vec4, Eigen::aligned_allocator<Vec4>> beta(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        Eigen::FullPivLU<Mat4> lu(A[i]);
+        lu.setThreshold(1e-6);
+        if (lu.rank() == 4)
+        {
+            beta[i] = lu.solve(Vec4(1, 0, 0, 0));
+        }
+        else
+        {
+            beta[i] = Vec4(1.0/A[i](0, 0), 0, 0, 0);
+        }
+    }
+
+    rhoNew.setSize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        rhoNew[i] = cloud.mass[i]*W0*beta[i](0);
+    }
+
+    neighbours.forEachNeighbour
+    (
+        cloud.x,
+        kernel.rSupport2(),
+        [&](const label i, const label j, const vector& rij, const scalar r2)
+        {
+            const scalar WMLS =
+                (
+                    beta[i](0)
+                  - (beta[i](1)*rij.x() + beta[i](2)*rij.y()
+                   + beta[i](3)*rij.z())*invH
+                )*kernel.Wtab(r2);
+            rhoNew[i] += cloud.mass[j]*WMLS;
+        }
+    );
+}

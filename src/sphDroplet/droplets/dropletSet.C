@@ -1,0 +1,266 @@
+#include "dropletSet.H"
+#include "sphDictionaryCheck.H"
+#include "mathematicalConstants.H"
+#include "SortableList.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::dropletSet::dropletSet(const dictionary& dict)
+:
+    names_(),
+    centres_(),
+    semiAxes_(),
+    velocities_(),
+    dx_(0)
+{
+    sphTools::checkKeywords(dict, {"spacing", "particlesPerDrop", "drops"});
+
+    const dictionary& dropsDict = dict.subDict("drops");
+    names_ = dropsDict.toc();
+
+    if (names_.empty())
+    {
+        FatalIOErrorInFunction(dropsDict)
+            << "Entry 'drops' in " << dict.name()
+            << " holds no drops: zero particles" << nl
+            << exit(FatalIOError);
+    }
+
+    const label nDrops = names_.size();
+    centres_.setSize(nDrops);
+    semiAxes_.setSize(nDrops);
+    velocities_.setSize(nDrops);
+
+    forAll(names_, d)
+    {
+        if (!dropsDict.isDict(names_[d]))
+        {
+            FatalIOErrorInFunction(dropsDict)
+                << "Entry 'drops/" << names_[d] << "' in " << dict.name()
+                << " is not a dictionary" << nl
+                << exit(FatalIOError);
+        }
+        const dictionary& dropDict = dropsDict.subDict(names_[d]);
+        sphTools::checkKeywords
+        (
+            dropDict,
+            {"centre", "diameter", "semiAxes", "velocity"}
+        );
+
+        centres_[d] = dropDict.get<vector>("centre");
+        velocities_[d] = dropDict.get<vector>("velocity");
+
+        const bool hasD = dropDict.found("diameter");
+        const bool hasAxes = dropDict.found("semiAxes");
+        if (hasD == hasAxes)
+        {
+            FatalIOErrorInFunction(dropDict)
+                << "Drop 'drops/" << names_[d] << "' in " << dict.name()
+                << " needs exactly one of the entries 'diameter' and"
+                << " 'semiAxes'" << nl
+                << exit(FatalIOError);
+        }
+        if (hasD)
+        {
+            const scalar D = sphTools::getPositive(dropDict, "diameter");
+            semiAxes_[d] = vector::uniform(0.5*D);
+        }
+        else
+        {
+            semiAxes_[d] = dropDict.get<vector>("semiAxes");
+            if (cmptMin(semiAxes_[d]) <= 0)
+            {
+                FatalIOErrorInFunction(dropDict)
+                    << "Entry 'semiAxes' of drop 'drops/" << names_[d]
+                    << "' in " << dict.name() << " must be positive, but is "
+                    << semiAxes_[d] << nl
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    // Resolution: exactly one of spacing and particlesPerDrop
+    const bool hasDx = dict.found("spacing");
+    const bool hasN = dict.found("particlesPerDrop");
+    if (hasDx == hasN)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Dictionary " << dict.name() << " needs exactly one of the"
+            << " entries 'spacing' and 'particlesPerDrop'" << nl
+            << exit(FatalIOError);
+    }
+
+    if (hasDx)
+    {
+        dx_ = sphTools::getPositive(dict, "spacing");
+    }
+    else
+    {
+        const label N = dict.get<label>("particlesPerDrop");
+        if (N <= 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'particlesPerDrop' in " << dict.name()
+                << " must be positive, but is " << N << ": zero particles"
+                << nl << exit(FatalIOError);
+        }
+
+        scalar Vmax = 0;
+        forAll(semiAxes_, d)
+        {
+            Vmax = max(Vmax, cmptProduct(semiAxes_[d]));
+        }
+        Vmax *= 4.0/3.0*constant::mathematical::pi;
+        dx_ = cbrt(Vmax/N);
+    }
+
+    Info<< "Drops: " << nDrops << ", particle spacing dx = " << dx_ << " m"
+        << endl;
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+Foam::scalar Foam::dropletSet::radius2(const label d, const point& p) const
+{
+    const vector r(p - centres_[d]);
+    return
+        sqr(r.x()/semiAxes_[d].x())
+      + sqr(r.y()/semiAxes_[d].y())
+      + sqr(r.z()/semiAxes_[d].z());
+}
+
+
+Foam::vectorField Foam::dropletSet::dropLattice
+(
+    const label d,
+    const label nTarget
+) const
+{
+    const vector& a = semiAxes_[d];
+    const label ix = label(ceil(a.x()/dx_)) + 2;
+    const label iy = label(ceil(a.y()/dx_)) + 2;
+    const label iz = label(ceil(a.z()/dx_)) + 2;
+
+    DynamicList<point> pts;
+    DynamicList<scalar> r2;
+    for (label k = -iz; k <= iz; ++k)
+    {
+        for (label j = -iy; j <= iy; ++j)
+        {
+            for (label i = -ix; i <= ix; ++i)
+            {
+                const vector p(i*dx_, j*dx_, k*dx_);
+                pts.append(p);
+                r2.append
+                (
+                    sqr(p.x()/a.x()) + sqr(p.y()/a.y()) + sqr(p.z()/a.z())
+                );
+            }
+        }
+    }
+
+    // The nTarget points closest to the centre; stable for equal radii
+    labelList order;
+    sortedOrder(r2, order);
+
+    vectorField lattice(min(nTarget, order.size()));
+    forAll(lattice, k)
+    {
+        lattice[k] = pts[order[k]];
+    }
+    return lattice;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::sphParticles Foam::dropletSet::particles
+(
+    const dictionary& dict,
+    const polyMesh& mesh,
+    const scalar rho0
+) const
+{
+    const dictionary& dropsDict = dict.subDict("drops");
+    const scalar dx3 = pow3(dx_);
+
+    sphParticles cloud;
+    label nTotal = 0;
+
+    forAll(names_, d)
+    {
+        const dictionary& dropDict = dropsDict.subDict(names_[d]);
+        const scalar V =
+            4.0/3.0*constant::mathematical::pi*cmptProduct(semiAxes_[d]);
+        const label nd = label(V/dx3 + 0.5);
+
+        if (nd <= 0)
+        {
+            FatalIOErrorInFunction(dropDict)
+                << "Drop 'drops/" << names_[d] << "' in " << dict.name()
+                << " is smaller than one particle of spacing " << dx_
+                << " m: zero particles" << nl
+                << exit(FatalIOError);
+        }
+
+        const vectorField lattice(dropLattice(d, nd));
+
+        sphParticles drop;
+        drop.setSize(lattice.size());
+        forAll(lattice, k)
+        {
+            drop.x[k] = centres_[d] + lattice[k];
+            drop.U[k] = velocities_[d];
+            drop.rho[k] = rho0;
+            drop.e[k] = 0;
+            drop.mass[k] = rho0*dx3;
+            drop.dropId[k] = d;
+            drop.origId[k] = nTotal + k;
+        }
+
+        // Inside the mesh
+        forAll(drop.x, k)
+        {
+            if (mesh.findCell(drop.x[k]) < 0)
+            {
+                FatalIOErrorInFunction(dropDict)
+                    << "Drop 'drops/" << names_[d] << "' in " << dict.name()
+                    << " (entry 'centre' " << centres_[d] << ")"
+                    << " reaches outside the mesh, bounds "
+                    << mesh.bounds() << ", at " << drop.x[k] << nl
+                    << exit(FatalIOError);
+            }
+        }
+
+        // Not inside another drop
+        forAll(names_, other)
+        {
+            if (other == d) continue;
+            forAll(drop.x, k)
+            {
+                if (radius2(other, drop.x[k]) <= 1)
+                {
+                    FatalIOErrorInFunction(dropDict)
+                        << "Drops 'drops/" << names_[d] << "' and 'drops/"
+                        << names_[other] << "' in " << dict.name()
+                        << " overlap (entries 'centre' " << centres_[d]
+                        << " and " << centres_[other] << ")" << nl
+                        << exit(FatalIOError);
+                }
+            }
+        }
+
+        Info<< "    drop " << names_[d] << ": " << drop.size()
+            << " particles, centre " << centres_[d] << ", semi-axes "
+            << semiAxes_[d] << ", velocity " << velocities_[d] << endl;
+
+        nTotal += drop.size();
+        cloud.append(drop);
+    }
+
+    Info<< "Particles: " << nTotal << ", mass " << cloud.totalMass()
+        << " kg" << nl << endl;
+
+    return cloud;
+}

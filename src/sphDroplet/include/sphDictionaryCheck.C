@@ -1,0 +1,46 @@
+#include "sphDictionaryCheck.H"
+
+void Foam::sphTools::checkKeywords(const dictionary& dict, const wordList& allowed)
+{
+    for (const entry& e : dict)
+    {
+        const word key(e.keyword());
+        if (key == "FoamFile" || key.empty() || key[0] == '#')
+        {
+            continue;
+        }
+        if (!allowed.found(key))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << key << "' in dictionary "
+                << dict.name() << nl
+                << "Valid entries are " << allowed << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::scalar Foam::sphTools::getPositive(const dictionary& dict, const word& key)
+{
+    const scalar value = dict.get<scalar>(key);
+    if (!(value > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " must be positive, but is " << value << nl
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+Foam::scalar Foam::sphTools::getPositiveOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt
+)
+{
+    return dict.found(key) ? getPositive(dict, key) : deflt;
+}

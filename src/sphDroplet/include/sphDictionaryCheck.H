@@ -1,0 +1,39 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Description
+    Checks that a dictionary holds only known keywords, so that a misspelt
+    optional entry is reported instead of being silently ignored.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphDictionaryCheck_H
+#define sphDictionaryCheck_H
+
+#include "dictionary.H"
+#include "wordList.H"
+
+namespace Foam
+{
+namespace sphTools
+{
+
+//- FatalIOError naming the dictionary and the entry when a keyword of dict
+//  is not in the list of allowed keywords
+void checkKeywords(const dictionary& dict, const wordList& allowed);
+
+//- Read a strictly positive scalar, or FatalIOError naming the entry
+scalar getPositive(const dictionary& dict, const word& key);
+
+//- Read a positive scalar with a default, or FatalIOError naming the entry
+scalar getPositiveOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt
+);
+
+} // End namespace sphTools
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,266 @@
+#include "sphCloudIO.H"
+#include "IOField.H"
+#include "vectorIOField.H"
+#include "scalarIOField.H"
+#include "labelIOField.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "IFstream.H"
+#include "cloud.H"
+
+namespace
+{
+
+// Write one field of the cloud
+template<class Type>
+void writeField
+(
+    const Foam::Time& runTime,
+    const Foam::fileName& local,
+    const Foam::word& name,
+    const Foam::List<Type>& values
+)
+{
+    using namespace Foam;
+    IOField<Type> field
+    (
+        IOobject
+        (
+            name,
+            runTime.timeName(),
+            local,
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        values
+    );
+    field.write();
+}
+
+
+// Read one field of the cloud, of size n
+template<class Type>
+void readField
+(
+    const Foam::Time& runTime,
+    const Foam::fileName& local,
+    const Foam::word& name,
+    const Foam::label n,
+    Foam::List<Type>& values
+)
+{
+    using namespace Foam;
+    IOField<Type> field
+    (
+        IOobject
+        (
+            name,
+            runTime.timeName(),
+            local,
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    if (field.size() != n)
+    {
+        FatalErrorInFunction
+            << "Field " << field.objectPath() << " has " << field.size()
+            << " entries, but the cloud has " << n << " particles" << nl
+            << exit(FatalError);
+    }
+    values.transfer(field);
+}
+
+} // End anonymous namespace
+
+
+Foam::sphCloudIO::sphCloudIO(const Time& runTime, const word& cloudName)
+:
+    runTime_(runTime),
+    cloudName_(cloudName)
+{}
+
+
+Foam::fileName Foam::sphCloudIO::cloudDir() const
+{
+    return cloud::prefix/cloudName_;
+}
+
+
+void Foam::sphCloudIO::write
+(
+    const sphParticles& cloud,
+    const scalarField& p,
+    const labelList& cells,
+    const label stepIndex,
+    const scalar deltaT
+) const
+{
+    // Full precision: a restart must read back what was computed
+    const unsigned int oldPrecision = IOstream::defaultPrecision(17);
+
+    const fileName local(cloudDir());
+    const fileName dir(runTime_.timePath()/local);
+    mkDir(dir);
+
+    // positions: the legacy "(x y z) celli" records ParaView's reader needs
+    {
+        IOobject io
+        (
+            "positions",
+            runTime_.timeName(),
+            local,
+            runTime_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        OFstream os(dir/"positions");
+        os.precision(17);
+        io.writeHeader(os, "Cloud<sphParticle>");
+        os  << cloud.size() << nl << token::BEGIN_LIST << nl;
+        forAll(cloud.x, i)
+        {
+            os  << cloud.x[i] << token::SPACE << cells[i] << nl;
+        }
+        os  << token::END_LIST << nl;
+        IOobject::writeEndDivider(os);
+    }
+
+    writeField(runTime_, local, "U", cloud.U);
+    writeField(runTime_, local, "rho", cloud.rho);
+    writeField(runTime_, local, "p", p);
+    writeField(runTime_, local, "e", cloud.e);
+    writeField(runTime_, local, "mass", cloud.mass);
+    writeField(runTime_, local, "n", cloud.n);
+    writeField(runTime_, local, "dropId", cloud.dropId);
+    writeField(runTime_, local, "origId", cloud.origId);
+    writeField(runTime_, local, "dUdt", cloud.dUdt);
+    writeField(runTime_, local, "drhodt", cloud.drhodt);
+    writeField(runTime_, local, "dedt", cloud.dedt);
+    writeField(runTime_, local, "dxXSPH", cloud.dxXSPH);
+
+    // Cloud properties, for decomposePar
+    {
+        IOdictionary props
+        (
+            IOobject
+            (
+                "cloudProperties",
+                runTime_.timeName(),
+                "uniform"/local,
+                runTime_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        props.add("geometry", word("positions"));
+        props.regIOobject::write();
+    }
+
+    // Integrator state
+    {
+        IOdictionary state
+        (
+            IOobject
+            (
+                "sphState",
+                runTime_.timeName(),
+                "uniform",
+                runTime_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        state.add("stepIndex", stepIndex);
+        state.add("deltaT", deltaT);
+        state.add("nParticles", cloud.size());
+        state.regIOobject::write();
+    }
+
+    IOstream::defaultPrecision(oldPrecision);
+}
+
+
+bool Foam::sphCloudIO::found() const
+{
+    return isFile(runTime_.timePath()/cloudDir()/"positions");
+}
+
+
+void Foam::sphCloudIO::read
+(
+    sphParticles& cloud,
+    label& stepIndex,
+    scalar& deltaT
+) const
+{
+    const fileName local(cloudDir());
+    const fileName file(runTime_.timePath()/local/"positions");
+
+    IFstream is(file);
+    if (!is.good())
+    {
+        FatalErrorInFunction
+            << "Cannot read the cloud positions " << file << nl
+            << exit(FatalError);
+    }
+
+    IOobject io
+    (
+        "positions",
+        runTime_.timeName(),
+        local,
+        runTime_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    io.readHeader(is);
+
+    label n = 0;
+    is >> n;
+    cloud.setSize(n);
+    is.readBegin("positions");
+    for (label i = 0; i < n; ++i)
+    {
+        label celli;
+        is >> cloud.x[i] >> celli;
+    }
+    is.readEnd("positions");
+    is.check(FUNCTION_NAME);
+
+    readField(runTime_, local, "U", n, cloud.U);
+    readField(runTime_, local, "rho", n, cloud.rho);
+    readField(runTime_, local, "e", n, cloud.e);
+    readField(runTime_, local, "mass", n, cloud.mass);
+    readField(runTime_, local, "dropId", n, cloud.dropId);
+    readField(runTime_, local, "origId", n, cloud.origId);
+    readField(runTime_, local, "dUdt", n, cloud.dUdt);
+    readField(runTime_, local, "drhodt", n, cloud.drhodt);
+    readField(runTime_, local, "dedt", n, cloud.dedt);
+    readField(runTime_, local, "dxXSPH", n, cloud.dxXSPH);
+    readField(runTime_, local, "n", n, cloud.n);
+
+    IOdictionary state
+    (
+        IOobject
+        (
+            "sphState",
+            runTime_.timeName(),
+            "uniform",
+            runTime_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    stepIndex = state.get<label>("stepIndex");
+    deltaT = state.get<scalar>("deltaT");
+}

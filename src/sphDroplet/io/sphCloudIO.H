@@ -1,0 +1,67 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Class
+    Foam::sphCloudIO
+
+Description
+    Writes and reads the particle cloud as an OpenFOAM lagrangian cloud,
+    <time>/lagrangian/<cloudName>/, in the layout ParaView's built-in
+    OpenFOAM reader shows:
+      - positions: class Cloud<sphParticle>, records "(x y z) celli";
+      - vector, scalar and label fields with one entry per particle:
+        U, rho, p, e, mass, n (number density), dropId, origId;
+      - the integrator's rates dUdt, drhodt, dedt and dxXSPH, which a restart
+        needs to continue exactly;
+      - <time>/uniform/lagrangian/<cloudName>/cloudProperties (geometry
+        positions, for decomposePar) and <time>/uniform/sphState (step
+        index and the last time step).
+
+    The cloud is written with 17 significant digits in ascii (or in binary,
+    following writeFormat), so a restart reads back the same numbers.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphCloudIO_H
+#define sphCloudIO_H
+
+#include "sphParticles.H"
+#include "Time.H"
+
+namespace Foam
+{
+
+class sphCloudIO
+{
+    const Time& runTime_;
+    const word cloudName_;
+
+    //- Local path of the cloud, lagrangian/<cloudName>
+    fileName cloudDir() const;
+
+public:
+
+    sphCloudIO(const Time& runTime, const word& cloudName);
+
+    //- Write the cloud at the current time, with the pressure p of its
+    //  state; cells holds the mesh cell of each particle
+    void write
+    (
+        const sphParticles& cloud,
+        const scalarField& p,
+        const labelList& cells,
+        const label stepIndex,
+        const scalar deltaT
+    ) const;
+
+    //- Is there a cloud at the current time?
+    bool found() const;
+
+    //- Read the cloud at the current time; return the step index and the
+    //  last time step from uniform/sphState
+    void read(sphParticles& cloud, label& stepIndex, scalar& deltaT) const;
+};
+
+} // End namespace Foam
+
+#endif

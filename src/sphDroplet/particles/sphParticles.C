@@ -1,0 +1,117 @@
+#include "sphParticles.H"
+
+namespace
+{
+
+// Apply new[k] = old[newToOld[k]] to one array
+template<class ListType>
+void reorderList(ListType& list, const Foam::labelList& newToOld)
+{
+    ListType old(std::move(list));
+    list.setSize(newToOld.size());
+    forAll(newToOld, k)
+    {
+        list[k] = old[newToOld[k]];
+    }
+}
+
+} // End anonymous namespace
+
+
+// Every per-particle array, once: keeps resize, reorder and append in step
+#define SPH_FOR_ALL_ARRAYS(OP)                                                 \
+    OP(x); OP(U); OP(rho); OP(e); OP(mass); OP(dropId); OP(origId);            \
+    OP(dUdt); OP(drhodt); OP(dedt); OP(dxXSPH); OP(p); OP(c); OP(n);
+
+
+void Foam::sphParticles::setSize(const label n)
+{
+    x.setSize(n, Zero); U.setSize(n, Zero); rho.setSize(n, Zero);
+    e.setSize(n, Zero); mass.setSize(n, Zero); dropId.setSize(n, -1);
+    origId.setSize(n, -1); dUdt.setSize(n, Zero); drhodt.setSize(n, Zero);
+    dedt.setSize(n, Zero); dxXSPH.setSize(n, Zero); p.setSize(n, Zero);
+    c.setSize(n, Zero);
+    this->n.setSize(n, Zero);
+}
+
+
+void Foam::sphParticles::reorder(const labelList& newToOld)
+{
+    #define SPH_REORDER(a) reorderList(a, newToOld)
+    SPH_FOR_ALL_ARRAYS(SPH_REORDER)
+    #undef SPH_REORDER
+}
+
+
+void Foam::sphParticles::keep(const boolList& keepFlags)
+{
+    labelList newToOld(size());
+    label k = 0;
+    forAll(keepFlags, i)
+    {
+        if (keepFlags[i])
+        {
+            newToOld[k++] = i;
+        }
+    }
+    newToOld.setSize(k);
+    reorder(newToOld);
+}
+
+
+void Foam::sphParticles::append(const sphParticles& other)
+{
+    #define SPH_APPEND(a) a.append(other.a)
+    SPH_FOR_ALL_ARRAYS(SPH_APPEND)
+    #undef SPH_APPEND
+}
+
+
+Foam::scalar Foam::sphParticles::totalMass() const
+{
+    return sum(mass);
+}
+
+
+Foam::vector Foam::sphParticles::momentum() const
+{
+    vector mom(Zero);
+    forAll(x, i)
+    {
+        mom += mass[i]*U[i];
+    }
+    return mom;
+}
+
+
+Foam::scalar Foam::sphParticles::kineticEnergy() const
+{
+    scalar ke = 0;
+    forAll(x, i)
+    {
+        ke += 0.5*mass[i]*magSqr(U[i]);
+    }
+    return ke;
+}
+
+
+Foam::scalar Foam::sphParticles::internalEnergy() const
+{
+    scalar ie = 0;
+    forAll(x, i)
+    {
+        ie += mass[i]*e[i];
+    }
+    return ie;
+}
+
+
+Foam::scalar Foam::sphParticles::maxSpeed() const
+{
+    scalar u2 = 0;
+    forAll(U, i)
+    {
+        u2 = max(u2, magSqr(U[i]));
+    }
+    return sqrt(u2);
+}

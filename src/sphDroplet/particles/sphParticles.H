@@ -1,0 +1,120 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Class
+    Foam::sphParticles
+
+Description
+    The SPH particle cloud as a structure of arrays: one contiguous array per
+    property, so that loops vectorise, split across threads and pack into
+    buffers for halo exchange.
+
+    The time-integration state is (x, U, rho, e) with the rates (dUdt, drhodt,
+    dedt, dxXSPH) of the last evaluation, which the leapfrog reuses for the
+    first kick of the next step: a restart reads both, so it continues
+    exactly.
+
+SourceFiles
+    sphParticles.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphParticles_H
+#define sphParticles_H
+
+#include "vectorField.H"
+#include "scalarField.H"
+#include "labelList.H"
+#include "boolList.H"
+
+namespace Foam
+{
+
+class sphParticles
+{
+public:
+
+    // State
+
+        //- Position [m]
+        vectorField x;
+
+        //- Velocity [m/s]
+        vectorField U;
+
+        //- Density [kg/m^3]
+        scalarField rho;
+
+        //- Specific internal energy [J/kg]
+        scalarField e;
+
+        //- Mass [kg]
+        scalarField mass;
+
+        //- Drop the particle started in
+        labelList dropId;
+
+        //- Index at creation, unchanged by reordering
+        labelList origId;
+
+
+    // Rates of the last evaluation
+
+        vectorField dUdt;
+        scalarField drhodt;
+        scalarField dedt;
+
+        //- XSPH velocity correction (eq. 15)
+        vectorField dxXSPH;
+
+
+    // Derived
+
+        //- Pressure [Pa]
+        scalarField p;
+
+        //- Sound speed [m/s]
+        scalarField c;
+
+        //- Number density sum_j W_ij [1/m^3]
+        scalarField n;
+
+
+    // Member functions
+
+        label size() const
+        {
+            return x.size();
+        }
+
+        //- Resize every array
+        void setSize(const label n);
+
+        //- Reorder every array: new[k] = old[newToOld[k]]
+        void reorder(const labelList& newToOld);
+
+        //- Keep the particles flagged true, drop the others
+        void keep(const boolList& keepFlags);
+
+        //- Append the particles of another cloud
+        void append(const sphParticles& other);
+
+        //- Total mass
+        scalar totalMass() const;
+
+        //- Linear momentum
+        vector momentum() const;
+
+        //- Kinetic energy
+        scalar kineticEnergy() const;
+
+        //- Internal energy sum m e
+        scalar internalEnergy() const;
+
+        //- Largest speed
+        scalar maxSpeed() const;
+};
+
+} // End namespace Foam
+
+#endif

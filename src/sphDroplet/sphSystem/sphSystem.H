@@ -1,0 +1,222 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Class
+    Foam::sphSystem
+
+Description
+    The SPH discretisation of the paper (Acevedo-Malave & Garcia-Sucre 2011)
+    for a liquid in vacuum: the rates of the particle cloud and their
+    integration in time.
+
+    Density, one of (entry densityTreatment):
+      - continuity: Colagrossi & Landrini (2003), eqs. (9)-(12),
+            drho_i/dt = rho_i sum_j (m_j/rho_j) (u_i - u_j).grad_i W_ij
+        with the pressure gradient of eq. (11),
+            du_i/dt = - sum_j m_j (p_i + p_j)/(rho_i rho_j) grad_i W_ij;
+      - numberDensity: Tartakovsky & Meakin (2005), eqs. (5)-(8),
+            n_i = sum_j W_ij, rho_i = m_i n_i,
+        with the symmetric stress form of eq. (16),
+            du_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij.
+
+    Both pair forces are antisymmetric, so mass and linear momentum are
+    conserved. The internal energy follows eq. (17) with the same pair
+    coefficient, so kinetic + internal energy is conserved by the
+    semi-discrete system. Monaghan's artificial viscosity Pi_ij (alpha, beta)
+    adds to the pair coefficient and its heat to e. XSPH (eq. 15) corrects
+    the drift velocity only, so momentum is untouched:
+        dx_i/dt = u_i + eps/2 sum_j m_j/rhoBar_ij (u_j - u_i) W_ij.
+
+    Time integration: kick-drift-kick leapfrog (velocity Verlet). It is
+    second order, time reversible and needs one rate evaluation per step
+    (a predictor-corrector needs two), and its energy error stays bounded
+    instead of drifting. The rates at the new positions use the velocity,
+    density and energy predicted to the end of the step. The rates of the
+    last evaluation are part of the state, so a restart reads them and the
+    next first kick is the same as in an uninterrupted run.
+
+    Time step: dt = min(maxCo h/max(c_i(1 + 0.6 alpha) + |u_i|),
+                        0.25 sqrt(h/max|a_i|)).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphSystem_H
+#define sphSystem_H
+
+#include "sphParticles.H"
+#include "sphKernel.H"
+#include "equationOfState.H"
+#include "densityReinitialisation.H"
+#include "cellLinkedList.H"
+#include "boundBox.H"
+#include "Enum.H"
+
+namespace Foam
+{
+
+class sphSystem
+{
+public:
+
+    //- Density treatments
+    enum class densityTreatment
+    {
+        continuity,
+        numberDensity
+    };
+
+    static const Enum<densityTreatment> densityTreatmentNames;
+
+
+private:
+
+    // Private data
+
+        //- The particles
+        sphParticles cloud_;
+
+        //- Models
+        autoPtr<sphKernel> kernel_;
+        autoPtr<equationOfState> eos_;
+        autoPtr<densityReinitialisation> reinit_;
+
+        //- Options
+        densityTreatment treatment_;
+        scalar xsphEpsilon_;
+        scalar alpha_;
+        scalar beta_;
+        bool internalEnergy_;
+
+        //- Neighbour search
+        cellLinkedList neighbours_;
+
+        //- Particles outside this box are removed
+        boundBox domain_;
+
+        //- Steps taken since the start of the run (restart continues it)
+        label stepIndex_;
+
+        //- Particles removed so far, and their mass
+        label nRemoved_;
+        scalar massRemoved_;
+
+        //- Pair interactions of the last rate evaluation
+        label nPairs_;
+
+
+    // Private member functions
+
+        //- Bin and sort the cloud by cell
+        void updateNeighbours();
+
+        //- Rates from the given velocity, density and energy at the
+        //  current positions; for numberDensity rhoPred is replaced by the
+        //  summation m n
+        void computeRates
+        (
+            const vectorField& Upred,
+            scalarField& rhoPred,
+            const scalarField& ePred
+        );
+
+        //- Remove the particles outside the domain; return how many
+        label removeOutside();
+
+        //- Re-initialise the density and re-evaluate the rates
+        void reinitialiseDensity();
+
+
+public:
+
+    // Constructors
+
+        //- Construct from constant/sphProperties, the initial cloud, the
+        //  particle spacing and the domain
+        sphSystem
+        (
+            const dictionary& sphDict,
+            sphParticles&& cloud,
+            const scalar dx,
+            const boundBox& domain
+        );
+
+
+    // Member functions
+
+        //- Prepare a fresh start: neighbours, initial density (number
+        //  density form) and the first rates
+        void start();
+
+        //- Prepare a restart: the cloud holds the rates already
+        void restart(const label stepIndex);
+
+        //- Advance one step of dt
+        void evolve(const scalar dt);
+
+        //- Stable time step for the acoustic Courant number maxCo
+        scalar stableDeltaT(const scalar maxCo) const;
+
+        //- Pressure of the current density and energy
+        tmp<scalarField> pressure() const;
+
+        //- Remove the particles not flagged to keep, reporting the reason;
+        //  return how many
+        label removeParticles(const boolList& keepFlags, const word& reason);
+
+
+    // Access
+
+        const sphParticles& cloud() const
+        {
+            return cloud_;
+        }
+
+        sphParticles& cloud()
+        {
+            return cloud_;
+        }
+
+        const sphKernel& kernel() const
+        {
+            return *kernel_;
+        }
+
+        const equationOfState& eos() const
+        {
+            return *eos_;
+        }
+
+        const cellLinkedList& neighbours() const
+        {
+            return neighbours_;
+        }
+
+        label stepIndex() const
+        {
+            return stepIndex_;
+        }
+
+        label nRemoved() const
+        {
+            return nRemoved_;
+        }
+
+        scalar massRemoved() const
+        {
+            return massRemoved_;
+        }
+
+        label nPairs() const
+        {
+            return nPairs_;
+        }
+
+        densityTreatment treatment() const
+        {
+            return treatment_;
+        }
+};
+
+} // End namespace Foam
+
+#endif
