@@ -35,6 +35,12 @@ const scalar maxCo =
     runTime.controlDict().getOrDefault<scalar>("maxCo", 0.25);
 const scalar maxDeltaT =
     runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT);
+
+// Steps land on the write times themselves (multiples of writeInterval)
+const bool adjustableWrite =
+    runTime.controlDict().get<word>("writeControl").startsWith("adjustable");
+const scalar writeInterval =
+    runTime.controlDict().get<scalar>("writeInterval");
 if (!(maxCo > 0) || maxCo > 1)
 {
     FatalIOErrorInFunction(runTime.controlDict())
@@ -63,11 +69,12 @@ const scalar rho0 =
 sphParticles initialCloud;
 label restartStep = 0;
 scalar restartDeltaT = runTime.deltaTValue();
+scalar restartTime = runTime.value();
 if (restarting)
 {
     Info<< "Reading cloud " << cloudName << " at time "
         << runTime.timeName() << nl << endl;
-    cloudIO.read(initialCloud, restartStep, restartDeltaT);
+    cloudIO.read(initialCloud, restartStep, restartDeltaT, restartTime);
 }
 else
 {
@@ -85,6 +92,10 @@ sphSystem sph
 if (restarting)
 {
     sph.restart(restartStep);
+
+    // The exact time and step of the interrupted run, not their rounded
+    // directory name, so that the continuation takes the same steps
+    runTime.setTime(restartTime, runTime.timeIndex());
     runTime.setDeltaT(restartDeltaT, false);
     Info<< "Restart at step " << restartStep << " with "
         << sph.cloud().size() << " particles" << nl << endl;

@@ -77,31 +77,11 @@ int main(int argc, char *argv[])
     const scalar endTime = runTime.endTime().value();
     const label startStep = sph.stepIndex();
 
-    // First step: the stable step, at most controlDict's deltaT
-    if (adjustTimeStep && !restarting)
-    {
-        runTime.setDeltaT
-        (
-            min(min(sph.stableDeltaT(maxCo), runTime.deltaTValue()), maxDeltaT)
-        );
-    }
-
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
     {
-        if (adjustTimeStep && sph.stepIndex() > startStep)
-        {
-            // Grow by at most 20% a step, as OpenFOAM's solvers do
-            runTime.setDeltaT
-            (
-                min
-                (
-                    min(sph.stableDeltaT(maxCo), 1.2*runTime.deltaTValue()),
-                    maxDeltaT
-                )
-            );
-        }
+        #include "setDeltaT.H"
 
         ++runTime;
 

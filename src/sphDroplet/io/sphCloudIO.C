@@ -178,6 +178,7 @@ void Foam::sphCloudIO::write
                 false
             )
         );
+        state.add("time", runTime_.value());
         state.add("stepIndex", stepIndex);
         state.add("deltaT", deltaT);
         state.add("nParticles", cloud.size());
@@ -198,7 +199,8 @@ void Foam::sphCloudIO::read
 (
     sphParticles& cloud,
     label& stepIndex,
-    scalar& deltaT
+    scalar& deltaT,
+    scalar& time
 ) const
 {
     const fileName local(cloudDir());
@@ -263,4 +265,5 @@ void Foam::sphCloudIO::read
     );
     stepIndex = state.get<label>("stepIndex");
     deltaT = state.get<scalar>("deltaT");
+    time = state.get<scalar>("time");
 }

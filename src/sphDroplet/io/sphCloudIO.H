@@ -14,8 +14,8 @@ Description
       - the integrator's rates dUdt, drhodt, dedt and dxXSPH, which a restart
         needs to continue exactly;
       - <time>/uniform/lagrangian/<cloudName>/cloudProperties (geometry
-        positions, for decomposePar) and <time>/uniform/sphState (step
-        index and the last time step).
+        positions, for decomposePar) and <time>/uniform/sphState (the exact
+        time value, the step index and the last time step).
 
     The cloud is written with 17 significant digits in ascii (or in binary,
     following writeFormat), so a restart reads back the same numbers.
@@ -57,9 +57,15 @@ public:
     //- Is there a cloud at the current time?
     bool found() const;
 
-    //- Read the cloud at the current time; return the step index and the
-    //  last time step from uniform/sphState
-    void read(sphParticles& cloud, label& stepIndex, scalar& deltaT) const;
+    //- Read the cloud at the current time; return the step index, the
+    //  last time step and the exact time value from uniform/sphState
+    void read
+    (
+        sphParticles& cloud,
+        label& stepIndex,
+        scalar& deltaT,
+        scalar& time
+    ) const;
 };
 
 } // End namespace Foam

@@ -21,15 +21,14 @@ void Foam::sphKernel::buildTable()
 {
     const scalar rs = rSupport();
     rSupport2_ = rs*rs;
-    tableScale_ = nTable_/rSupport2_;
+    tableScale_ = nTable_/rs;
 
     tableW_.setSize(nTable_ + 2);
     tableF_.setSize(nTable_ + 2);
 
     forAll(tableW_, k)
     {
-        const scalar r2 = min(k, nTable_)/tableScale_;
-        const scalar r = sqrt(r2);
+        const scalar r = min(k, nTable_)/tableScale_;
         tableW_[k] = (k >= nTable_) ? 0 : W(r);
 
         // F = (1/r) dW/dr is finite at r = 0 for smooth kernels: use the

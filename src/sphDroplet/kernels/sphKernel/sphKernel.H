@@ -8,10 +8,12 @@ Description
     Abstract base class of the SPH smoothing kernels W(r, h) in 3D.
 
     Derived kernels give W and dW/dr analytically. The pair loops do not call
-    them: the base class tabulates W and (1/r) dW/dr on a uniform grid in
-    (r/rSupport)^2 and interpolates linearly, which is inline, branch-free and
-    accurate to about 1e-8 relative (tested), far below the SPH truncation
-    error. Pair symmetry, and so conservation, is unaffected by the table.
+    them: the base class tabulates W and (1/r) dW/dr on a uniform grid in r
+    and interpolates linearly, which is inline and accurate to 1e-7 of W(0)
+    (tested), far below the SPH truncation error. (A grid in r^2 would save
+    the square root but is inaccurate near r = 0, where the kernels are not
+    smooth functions of r^2.) Pair symmetry, and so conservation, is
+    unaffected by the table.
 
     Dictionary (constant/sphProperties):
     \verbatim
@@ -32,6 +34,7 @@ SourceFiles
 #include "scalarList.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include <cmath>
 
 namespace Foam
 {
@@ -46,11 +49,11 @@ class sphKernel
         //- Number of table intervals
         static const label nTable_ = 16384;
 
-        //- Tables of W and F = (1/r) dW/dr, uniform in (r/rSupport)^2
+        //- Tables of W and F = (1/r) dW/dr, uniform in r
         scalarList tableW_;
         scalarList tableF_;
 
-        //- rSupport^2 and its inverse times nTable
+        //- rSupport^2, and nTable/rSupport
         scalar rSupport2_;
         scalar tableScale_;
 
@@ -128,7 +131,7 @@ public:
         //  grad_i W_ij = F*(x_i - x_j)
         inline void WF(const scalar r2, scalar& W, scalar& F) const
         {
-            const scalar s = r2*tableScale_;
+            const scalar s = std::sqrt(r2)*tableScale_;
             label k = label(s);
             if (k >= nTable_)
             {

@@ -1,0 +1,33 @@
+# sphDropletFoam tests, run by ctest (tests/Alltest). The binaries are built
+# with wmake by Allwmake; this file only registers the tests.
+cmake_minimum_required(VERSION 3.16)
+project(sphDropletFoamTests NONE)
+enable_testing()
+
+set(CASES ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+
+# One ctest entry per GoogleTest suite of sphUnitTests
+find_program(SPH_UNIT_TESTS sphUnitTests REQUIRED)
+execute_process(
+    COMMAND ${SPH_UNIT_TESTS} --gtest_list_tests
+    OUTPUT_VARIABLE unitList
+    RESULT_VARIABLE unitListResult
+)
+if(NOT unitListResult EQUAL 0)
+    message(FATAL_ERROR "sphUnitTests --gtest_list_tests failed")
+endif()
+string(REPLACE "\n" ";" unitLines "${unitList}")
+foreach(line IN LISTS unitLines)
+    if(line MATCHES "^([A-Za-z0-9_/]+)\\.")
+        set(suite ${CMAKE_MATCH_1})
+        string(REPLACE "/" "." testName "unit.${suite}")
+        add_test(NAME ${testName}
+            COMMAND ${SPH_UNIT_TESTS} --gtest_filter=${suite}.*)
+    endif()
+endforeach()
+
+# Case tests on the reduced tutorial
+foreach(caseTest Conservation Outputs Restart BadInput)
+    add_test(NAME case.${caseTest}
+        COMMAND bash ${CASES}/test${caseTest}.sh)
+endforeach()

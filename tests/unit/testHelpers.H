@@ -1,0 +1,93 @@
+// Shared helpers of the unit tests: particle sets and model dictionaries
+#ifndef testHelpers_H
+#define testHelpers_H
+
+#include "sphParticles.H"
+#include "dictionary.H"
+#include "IStringStream.H"
+#include "Random.H"
+
+#include <ostream>
+
+namespace Foam
+{
+
+//- Print vectors in GoogleTest messages
+inline std::ostream& operator<<(std::ostream& os, const vector& v)
+{
+    return os << '(' << v.x() << ' ' << v.y() << ' ' << v.z() << ')';
+}
+
+} // End namespace Foam
+
+
+namespace sphTest
+{
+
+using namespace Foam;
+
+//- Dictionary from text
+inline dictionary dictFromString(const std::string& text)
+{
+    IStringStream is(text);
+    return dictionary(is);
+}
+
+//- Cubic lattice of n^3 particles of spacing dx, density rho0
+inline sphParticles lattice(const label n, const scalar dx, const scalar rho0)
+{
+    sphParticles cloud;
+    cloud.setSize(n*n*n);
+    label k = 0;
+    for (label i = 0; i < n; ++i)
+    for (label j = 0; j < n; ++j)
+    for (label l = 0; l < n; ++l)
+    {
+        cloud.x[k] = vector(i*dx, j*dx, l*dx);
+        cloud.rho[k] = rho0;
+        cloud.mass[k] = rho0*pow3(dx);
+        cloud.dropId[k] = 0;
+        cloud.origId[k] = k;
+        ++k;
+    }
+    return cloud;
+}
+
+//- Particles at random positions in a cube of side L
+inline sphParticles randomCloud(const label n, const scalar L, const label seed)
+{
+    Random rnd(seed);
+    sphParticles cloud;
+    cloud.setSize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        cloud.x[i] = L*rnd.sample01<vector>();
+        cloud.U[i] = rnd.sample01<vector>() - vector::uniform(0.5);
+        cloud.rho[i] = 1000*(1 + 0.01*(rnd.sample01<scalar>() - 0.5));
+        cloud.mass[i] = 1e-15*(1 + 0.2*rnd.sample01<scalar>());
+        cloud.dropId[i] = i % 2;
+        cloud.origId[i] = i;
+    }
+    return cloud;
+}
+
+//- sphProperties text with the given density treatment and options
+inline std::string sphPropertiesText
+(
+    const std::string& treatment,
+    const std::string& reinit = "none",
+    const std::string& kernel = "cubicBSpline"
+)
+{
+    return
+        "kernel " + kernel + "; hByDx 1.3; densityTreatment " + treatment + ";"
+        " densityReinitialisation { model " + reinit + "; interval 0; }"
+        " XSPH { epsilon 0.5; } artificialViscosity { alpha 0.1; beta 0.1; }"
+        " internalEnergy true;"
+        " equationOfState { model MieGruneisen; rho0 1000; A1 2.2e9;"
+        " A2 9.54e9; A3 1.46e10; C1 2.2e9; C2 0; }";
+}
+
+} // End namespace sphTest
+
+#endif

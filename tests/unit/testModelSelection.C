@@ -1,0 +1,122 @@
+// Run-time selection: unknown names fail with the valid ones listed
+#include "sphKernel.H"
+#include "equationOfState.H"
+#include "densityReinitialisation.H"
+#include "sphSystem.H"
+#include "testHelpers.H"
+#include <gtest/gtest.h>
+
+using namespace Foam;
+
+namespace
+{
+
+// The message of the IOerror thrown by f, or "" if none was thrown
+template<class F>
+std::string ioErrorOf(const F& f)
+{
+    try
+    {
+        f();
+    }
+    catch (const IOerror& err)
+    {
+        return err.message();
+    }
+    catch (const error& err)
+    {
+        return "error: " + err.message();
+    }
+    return "";
+}
+
+} // End anonymous namespace
+
+
+TEST(modelSelection, unknownKernelListsValidKernels)
+{
+    const std::string msg = ioErrorOf([]
+    {
+        sphKernel::New(sphTest::dictFromString("kernel quintic; hByDx 1.3;"), 1e-6);
+    });
+    EXPECT_NE(msg.find("quintic"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cubicBSpline"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("wendlandC2"), std::string::npos) << msg;
+}
+
+
+TEST(modelSelection, unknownEquationOfStateListsValidModels)
+{
+    const std::string msg = ioErrorOf([]
+    {
+        equationOfState::New(sphTest::dictFromString("model stiffGas; rho0 1000;"));
+    });
+    EXPECT_NE(msg.find("stiffGas"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("MieGruneisen"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("Tait"), std::string::npos) << msg;
+}
+
+
+TEST(modelSelection, unknownReinitialisationListsValidModels)
+{
+    const std::string msg = ioErrorOf([]
+    {
+        densityReinitialisation::New(sphTest::dictFromString("model kriging;"));
+    });
+    EXPECT_NE(msg.find("kriging"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("MLS"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("shepard"), std::string::npos) << msg;
+}
+
+
+TEST(modelSelection, unknownDensityTreatmentListsValidOnes)
+{
+    const std::string msg = ioErrorOf([]
+    {
+        std::string text(sphTest::sphPropertiesText("continuity"));
+        text.replace(text.find("continuity"), 10, "lagrangianDensity");
+        sphSystem sph
+        (
+            sphTest::dictFromString(text),
+            sphParticles(),
+            1e-6,
+            boundBox(vector::uniform(-1), vector::uniform(1))
+        );
+    });
+    EXPECT_NE(msg.find("lagrangianDensity"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("numberDensity"), std::string::npos) << msg;
+}
+
+
+TEST(modelSelection, missingAndMisspeltEntriesAreNamed)
+{
+    // Missing coefficient
+    std::string msg = ioErrorOf([]
+    {
+        equationOfState::New
+        (
+            sphTest::dictFromString("model Tait; rho0 1000; gamma 7;")
+        );
+    });
+    EXPECT_NE(msg.find("c0"), std::string::npos) << msg;
+
+    // Misspelt optional entry
+    msg = ioErrorOf([]
+    {
+        densityReinitialisation::New
+        (
+            sphTest::dictFromString("model MLS; intervall 10;")
+        );
+    });
+    EXPECT_NE(msg.find("intervall"), std::string::npos) << msg;
+
+    // Out of range
+    msg = ioErrorOf([]
+    {
+        equationOfState::New
+        (
+            sphTest::dictFromString("model Tait; rho0 -1; c0 10; gamma 7;")
+        );
+    });
+    EXPECT_NE(msg.find("rho0"), std::string::npos) << msg;
+}
