@@ -34,6 +34,7 @@ Description
 #include "sphHistory.H"
 
 #include <omp.h>
+#include <chrono>
 
 using namespace Foam;
 
@@ -74,6 +75,7 @@ int main(int argc, char *argv[])
     }
 
     const scalar startTime = runTime.value();
+    const auto wallStart = std::chrono::steady_clock::now();
     const scalar endTime = runTime.endTime().value();
     const label startStep = sph.stepIndex();
 
@@ -132,7 +134,11 @@ int main(int argc, char *argv[])
         {
             history.write(sph.cloud());
 
-            const scalar elapsed = runTime.elapsedClockTime();
+            const scalar elapsed =
+                std::chrono::duration<double>
+                (
+                    std::chrono::steady_clock::now() - wallStart
+                ).count();
             const scalar done =
                 (runTime.value() - startTime)/max(endTime - startTime, SMALL);
             const scalar left =
