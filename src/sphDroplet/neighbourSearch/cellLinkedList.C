@@ -2,9 +2,10 @@
 #include "boundBox.H"
 #include "error.H"
 
-Foam::cellLinkedList::cellLinkedList(const scalar cellSize)
+Foam::cellLinkedList::cellLinkedList(const scalar rSupport, const label reach)
 :
-    cellSize_(cellSize),
+    cellSize_(rSupport/reach),
+    reach_(reach),
     origin_(Zero),
     nx_(1),
     ny_(1),
@@ -12,10 +13,11 @@ Foam::cellLinkedList::cellLinkedList(const scalar cellSize)
     cellStart_(2, Zero),
     cellOf_()
 {
-    if (!(cellSize_ > 0))
+    if (!(cellSize_ > 0) || reach_ < 1 || (2*reach_ + 1)*(2*reach_ + 1) > maxRanges_)
     {
         FatalErrorInFunction
-            << "Cell size must be positive: " << cellSize_
+            << "Support radius must be positive and reach in [1, 3]: "
+            << rSupport << ", " << reach_
             << exit(FatalError);
     }
 }

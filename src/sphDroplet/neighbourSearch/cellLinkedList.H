@@ -5,12 +5,13 @@ Class
     Foam::cellLinkedList
 
 Description
-    O(N) neighbour search: a uniform grid of cells the size of the kernel
-    support over the particles' bounding box. build() bins the particles and
+    O(N) neighbour search: a uniform grid of cells of 1/reach of the kernel
+    support over the particles' bounding box (reach 2 measured faster than
+    1: the (2 reach + 1)^3 cells searched hold 42% fewer candidates). build() bins the particles and
     returns the permutation that sorts them by cell (a stable counting sort);
     once the cloud is reordered with it, each cell's particles are one
     contiguous range, and forEachNeighbour() visits, for every particle i,
-    every j != i within the support, from the 27 surrounding cells.
+    every j != i within the support, from the surrounding cells.
 
     The visit is a gather: the operator writes to particle i only, so the
     loop runs on all threads without races, and its result does not depend
@@ -27,6 +28,7 @@ SourceFiles
 #include "vectorField.H"
 #include "labelList.H"
 #include "point.H"
+#include <vector>
 
 namespace Foam
 {
@@ -35,8 +37,11 @@ class cellLinkedList
 {
     // Private data
 
-        //- Cell edge length (>= support radius)
+        //- Cell edge length (>= support radius/reach)
         scalar cellSize_;
+
+        //- Cells searched on each side
+        label reach_;
 
         //- Grid origin and cell counts
         point origin_;
@@ -48,12 +53,16 @@ class cellLinkedList
         //- Cell of each particle, in sorted order
         labelList cellOf_;
 
+        //- Largest number of (dy, dz) rows searched
+        static const label maxRanges_ = 49;
+
 
 public:
 
     // Constructors
 
-        explicit cellLinkedList(const scalar cellSize);
+        //- Construct for neighbours within rSupport
+        explicit cellLinkedList(const scalar rSupport, const label reach = 2);
 
 
     // Member functions
@@ -73,8 +82,30 @@ public:
             return cellSize_;
         }
 
+        //- Gather over neighbours, the form of the hot loops: for each
+        //  particle i, acc = g.begin(i); acc.add(j, x_i - x_j, r2) for each
+        //  j != i with r2 < r2Max; g.end(i, acc). The accumulator is a
+        //  local object, so the compiler keeps the sums in registers.
+        template<class Gather>
+        void gather
+        (
+            const vectorField& x,
+            const scalar r2Max,
+            const Gather& g
+        ) const;
+
+        //- The same, in one thread
+        template<class Gather>
+        void gatherSerial
+        (
+            const vectorField& x,
+            const scalar r2Max,
+            const Gather& g
+        ) const;
+
         //- For each particle i and each j != i with |x_i - x_j|^2 < r2Max,
         //  call op(i, j, x_i - x_j, r2). The cloud must be sorted by build().
+        //  op writes to particle i only.
         template<class Op>
         void forEachNeighbour
         (
@@ -95,8 +126,8 @@ public:
 
 private:
 
-        //- Visit the neighbours of the particles of cell (ix, iy, iz)
-        template<class Op>
+        //- Gather for the particles of cell (ix, iy, iz)
+        template<class Gather>
         inline void visitCell
         (
             const label ix,
@@ -104,8 +135,34 @@ private:
             const label iz,
             const vectorField& x,
             const scalar r2Max,
-            const Op& op
+            const Gather& g
         ) const;
+
+        //- Adapter of a pair operator to a gather
+        template<class Op>
+        struct pairGather
+        {
+            const Op& op;
+
+            struct accumulator
+            {
+                const Op& op;
+                const label i;
+
+                inline void add(const label j, const vector& rij, scalar r2)
+                {
+                    op(i, j, rij, r2);
+                }
+            };
+
+            accumulator begin(const label i) const
+            {
+                return accumulator{op, i};
+            }
+
+            void end(const label, const accumulator&) const
+            {}
+        };
 };
 
 } // End namespace Foam
@@ -113,7 +170,7 @@ private:
 
 // * * * * * * * * * * * * * * * Template functions * * * * * * * * * * * * * //
 
-template<class Op>
+template<class Gather>
 inline void Foam::cellLinkedList::visitCell
 (
     const label ix,
@@ -121,7 +178,7 @@ inline void Foam::cellLinkedList::visitCell
     const label iz,
     const vectorField& x,
     const scalar r2Max,
-    const Op& op
+    const Gather& g
 ) const
 {
     const label c = ix + nx_*(iy + ny_*iz);
@@ -132,21 +189,21 @@ inline void Foam::cellLinkedList::visitCell
         return;
     }
 
-    // Contiguous particle ranges of the (up to 27) surrounding cells
-    label rBegin[27], rEnd[27];
+    // Contiguous particle ranges of the surrounding cells
+    label rBegin[maxRanges_], rEnd[maxRanges_];
     label nRanges = 0;
-    for (label dz = -1; dz <= 1; ++dz)
+    for (label dz = -reach_; dz <= reach_; ++dz)
     {
         const label kz = iz + dz;
         if (kz < 0 || kz >= nz_) continue;
-        for (label dy = -1; dy <= 1; ++dy)
+        for (label dy = -reach_; dy <= reach_; ++dy)
         {
             const label ky = iy + dy;
             if (ky < 0 || ky >= ny_) continue;
 
-            // Cells dx = -1..1 are adjacent in memory: one range
-            const label kx0 = max(ix - 1, label(0));
-            const label kx1 = min(ix + 1, nx_ - 1);
+            // Cells dx = -reach..reach are adjacent in memory: one range
+            const label kx0 = max(ix - reach_, label(0));
+            const label kx1 = min(ix + reach_, nx_ - 1);
             const label c0 = kx0 + nx_*(ky + ny_*kz);
             const label c1 = kx1 + nx_*(ky + ny_*kz);
             if (cellStart_[c0] < cellStart_[c1+1])
@@ -158,19 +215,96 @@ inline void Foam::cellLinkedList::visitCell
         }
     }
 
+    label nCandidates = 0;
+    for (label r = 0; r < nRanges; ++r)
+    {
+        nCandidates += rEnd[r] - rBegin[r];
+    }
+
+    // Per-thread buffers of the neighbours of one particle
+    thread_local std::vector<label> nbr;
+    thread_local std::vector<scalar> nbrR2;
+    if (label(nbr.size()) < nCandidates)
+    {
+        nbr.resize(2*nCandidates);
+        nbrR2.resize(2*nCandidates);
+    }
+    label* __restrict__ nb = nbr.data();
+    scalar* __restrict__ nr2 = nbrR2.data();
+
+    const vector* __restrict__ xp = x.cdata();
+
     for (label i = iBegin; i < iEnd; ++i)
     {
-        const vector& xi = x[i];
+        const scalar xi = xp[i].x(), yi = xp[i].y(), zi = xp[i].z();
+
+        // Branch-free filter of the candidates: the test is taken about
+        // one time in four, which a branch would mispredict
+        label k = 0;
         for (label r = 0; r < nRanges; ++r)
         {
-            for (label j = rBegin[r]; j < rEnd[r]; ++j)
+            const label jEnd = rEnd[r];
+            for (label j = rBegin[r]; j < jEnd; ++j)
             {
-                const vector rij(xi - x[j]);
-                const scalar r2 = magSqr(rij);
-                if (r2 < r2Max && j != i)
-                {
-                    op(i, j, rij, r2);
-                }
+                const scalar dx = xi - xp[j].x();
+                const scalar dy = yi - xp[j].y();
+                const scalar dz = zi - xp[j].z();
+                const scalar r2 = dx*dx + dy*dy + dz*dz;
+                nb[k] = j;
+                nr2[k] = r2;
+                k += (r2 < r2Max) & (j != i);
+            }
+        }
+
+        auto acc = g.begin(i);
+        for (label n = 0; n < k; ++n)
+        {
+            const label j = nb[n];
+            acc.add(j, vector(xi - xp[j].x(), yi - xp[j].y(), zi - xp[j].z()), nr2[n]);
+        }
+        g.end(i, acc);
+    }
+}
+
+
+template<class Gather>
+void Foam::cellLinkedList::gather
+(
+    const vectorField& x,
+    const scalar r2Max,
+    const Gather& g
+) const
+{
+    const label nyz = ny_*nz_;
+
+    #pragma omp parallel for schedule(dynamic, 4)
+    for (label yz = 0; yz < nyz; ++yz)
+    {
+        const label iy = yz % ny_;
+        const label iz = yz / ny_;
+        for (label ix = 0; ix < nx_; ++ix)
+        {
+            visitCell(ix, iy, iz, x, r2Max, g);
+        }
+    }
+}
+
+
+template<class Gather>
+void Foam::cellLinkedList::gatherSerial
+(
+    const vectorField& x,
+    const scalar r2Max,
+    const Gather& g
+) const
+{
+    for (label iz = 0; iz < nz_; ++iz)
+    {
+        for (label iy = 0; iy < ny_; ++iy)
+        {
+            for (label ix = 0; ix < nx_; ++ix)
+            {
+                visitCell(ix, iy, iz, x, r2Max, g);
             }
         }
     }
@@ -185,18 +319,7 @@ void Foam::cellLinkedList::forEachNeighbour
     const Op& op
 ) const
 {
-    const label nyz = ny_*nz_;
-
-    #pragma omp parallel for schedule(dynamic, 16)
-    for (label yz = 0; yz < nyz; ++yz)
-    {
-        const label iy = yz % ny_;
-        const label iz = yz / ny_;
-        for (label ix = 0; ix < nx_; ++ix)
-        {
-            visitCell(ix, iy, iz, x, r2Max, op);
-        }
-    }
+    gather(x, r2Max, pairGather<Op>{op});
 }
 
 
@@ -208,16 +331,7 @@ void Foam::cellLinkedList::forEachNeighbourSerial
     const Op& op
 ) const
 {
-    for (label iz = 0; iz < nz_; ++iz)
-    {
-        for (label iy = 0; iy < ny_; ++iy)
-        {
-            for (label ix = 0; ix < nx_; ++ix)
-            {
-                visitCell(ix, iy, iz, x, r2Max, op);
-            }
-        }
-    }
+    gatherSerial(x, r2Max, pairGather<Op>{op});
 }
 
 #endif

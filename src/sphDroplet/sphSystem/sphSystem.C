@@ -2,6 +2,8 @@
 #include "sphDictionaryCheck.H"
 #include "Switch.H"
 
+#include <vector>
+
 const Foam::Enum<Foam::sphSystem::densityTreatment>
 Foam::sphSystem::densityTreatmentNames
 ({
@@ -40,7 +42,8 @@ Foam::sphSystem::sphSystem
     stepIndex_(0),
     nRemoved_(0),
     massRemoved_(0),
-    nPairs_(0)
+    nPairs_(0),
+    lastLoopPairs_(0)
 {
     sphTools::checkKeywords
     (
@@ -115,11 +118,8 @@ void Foam::sphSystem::computeRates
     const sphKernel& kernel = *kernel_;
     const scalar r2Max = kernel.rSupport2();
     const scalar W0 = kernel.Wtab(0);
-    const scalar h = kernel.h();
-    const scalar eta2 = 0.01*h*h;
     const bool continuity = (treatment_ == densityTreatment::continuity);
     const bool viscous = (alpha_ > 0 || beta_ > 0);
-    const scalar halfEps = 0.5*xsphEpsilon_;
 
     const vectorField& x = cloud_.x;
     const scalarField& m = cloud_.mass;
@@ -143,90 +143,236 @@ void Foam::sphSystem::computeRates
 
     scalarField& p = cloud_.p;
     scalarField& c = cloud_.c;
+    #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         p[i] = eos_->p(rhoPred[i], ePred[i]);
         c[i] = eos_->c(rhoPred[i], ePred[i]);
     }
 
+    // Pair loop, specialised for the options so the inner loop has no branch
+    const bool xsph = xsphEpsilon_ > 0;
+    if (continuity)
+    {
+        if (viscous)
+        {
+            xsph ? forceLoop<true, true, true>(Upred, rhoPred)
+                 : forceLoop<true, true, false>(Upred, rhoPred);
+        }
+        else
+        {
+            xsph ? forceLoop<true, false, true>(Upred, rhoPred)
+                 : forceLoop<true, false, false>(Upred, rhoPred);
+        }
+    }
+    else
+    {
+        if (viscous)
+        {
+            xsph ? forceLoop<false, true, true>(Upred, rhoPred)
+                 : forceLoop<false, true, false>(Upred, rhoPred);
+        }
+        else
+        {
+            xsph ? forceLoop<false, false, true>(Upred, rhoPred)
+                 : forceLoop<false, false, false>(Upred, rhoPred);
+        }
+    }
+
+    // Pair visits: the force loop, and the density loop of numberDensity
+    nPairs_ += (continuity ? 1 : 2)*lastLoopPairs_;
+
+    if (!internalEnergy_)
+    {
+        cloud_.dedt = Zero;
+    }
+}
+
+
+namespace
+{
+
+//- What a pair term needs of particle j, packed in one cache line
+struct alignas(64) pairData
+{
+    Foam::scalar ux, uy, uz;
+    Foam::scalar rho;
+    Foam::scalar pTerm;     // p (continuity) or p/rho^2 (number density)
+    Foam::scalar c;
+    Foam::scalar m;
+    Foam::scalar mByRho;
+};
+
+} // End anonymous namespace
+
+
+template<bool Continuity, bool Viscous, bool XSPH>
+void Foam::sphSystem::forceLoop
+(
+    const vectorField& Upred,
+    const scalarField& rhoPred
+)
+{
+    const label n = cloud_.size();
+    const sphKernel& kernel = *kernel_;
+    const scalar h = kernel.h();
+    const scalar eta2 = 0.01*h*h;
+    const scalar halfEps = 0.5*xsphEpsilon_;
+    const scalar alpha = alpha_;
+    const scalar beta = beta_;
+    const scalar W0 = kernel.Wtab(0);
+
+    const scalarField& p = cloud_.p;
+    const scalarField& c = cloud_.c;
+    const scalarField& m = cloud_.mass;
+
+    std::vector<pairData> pd(n);
+    #pragma omp parallel for schedule(static)
+    for (label j = 0; j < n; ++j)
+    {
+        pairData& d = pd[j];
+        d.ux = Upred[j].x();
+        d.uy = Upred[j].y();
+        d.uz = Upred[j].z();
+        d.rho = rhoPred[j];
+        d.pTerm = Continuity ? p[j] : p[j]/sqr(rhoPred[j]);
+        d.c = c[j];
+        d.m = m[j];
+        d.mByRho = m[j]/rhoPred[j];
+    }
+    const pairData* __restrict__ pdp = pd.data();
+
     vectorField& dUdt = cloud_.dUdt;
     scalarField& drhodt = cloud_.drhodt;
     scalarField& dedt = cloud_.dedt;
     vectorField& dxXSPH = cloud_.dxXSPH;
     scalarField& nd = cloud_.n;
+    labelList nNeigh(n);
 
-    dUdt = Zero;
-    drhodt = Zero;
-    dedt = Zero;
-    dxXSPH = Zero;
-    if (continuity)
+    // Sums of particle i, kept in registers over its neighbours
+    struct accumulator
     {
-        nd = W0;
-    }
-    labelList nNeigh(n, Zero);
+        const pairData& di;
+        const sphKernel& kernel;
+        const pairData* __restrict__ pdp;
+        scalar h, eta2, halfEps, alpha, beta;
+        scalar ax, ay, az;
+        scalar de, drho, nsum;
+        scalar xx, xy, xz;
+        label count;
 
-    // Pressure terms divided by density, once per particle
-    scalarField pByRho(n), pByRho2(n);
-    for (label i = 0; i < n; ++i)
-    {
-        pByRho[i] = p[i]/rhoPred[i];
-        pByRho2[i] = pByRho[i]/rhoPred[i];
-    }
+        accumulator
+        (
+            const pairData& di,
+            const sphKernel& kernel,
+            const pairData* __restrict__ pdp,
+            scalar h, scalar eta2, scalar halfEps, scalar alpha, scalar beta
+        )
+        :
+            di(di), kernel(kernel), pdp(pdp),
+            h(h), eta2(eta2), halfEps(halfEps), alpha(alpha), beta(beta),
+            ax(0), ay(0), az(0), de(0), drho(0), nsum(0),
+            xx(0), xy(0), xz(0), count(0)
+        {}
 
-    neighbours_.forEachNeighbour
-    (
-        x,
-        r2Max,
-        [&](const label i, const label j, const vector& rij, const scalar r2)
+        inline void add(const label j, const vector& rij, const scalar r2)
         {
+            const pairData& dj = pdp[j];
             scalar W, F;
             kernel.WF(r2, W, F);
 
-            const vector vij(Upred[i] - Upred[j]);
-            const scalar vr = vij & rij;
+            const scalar vx = di.ux - dj.ux;
+            const scalar vy = di.uy - dj.uy;
+            const scalar vz = di.uz - dj.uz;
+            const scalar vr = vx*rij.x() + vy*rij.y() + vz*rij.z();
 
             // Pressure coefficient: eq. (11) or eq. (16)
             scalar Pij =
-                continuity
-              ? (p[i] + p[j])/(rhoPred[i]*rhoPred[j])
-              : pByRho2[i] + pByRho2[j];
+                Continuity
+              ? (di.pTerm + dj.pTerm)/(di.rho*dj.rho)
+              : di.pTerm + dj.pTerm;
 
             // Monaghan's artificial viscosity, for approaching pairs
-            if (viscous && vr < 0)
+            if (Viscous && vr < 0)
             {
                 const scalar mu = h*vr/(r2 + eta2);
-                const scalar rhoBar = 0.5*(rhoPred[i] + rhoPred[j]);
-                const scalar cBar = 0.5*(c[i] + c[j]);
-                Pij += (-alpha_*cBar*mu + beta_*mu*mu)/rhoBar;
+                Pij +=
+                    (-alpha*0.5*(di.c + dj.c)*mu + beta*mu*mu)
+                   /(0.5*(di.rho + dj.rho));
             }
 
-            const scalar coef = m[j]*Pij*F;
+            const scalar coef = dj.m*Pij*F;
+            ax -= coef*rij.x();
+            ay -= coef*rij.y();
+            az -= coef*rij.z();
+            de += 0.5*coef*vr;
 
-            dUdt[i] -= coef*rij;
-            dedt[i] += 0.5*coef*vr;
-
-            if (continuity)
+            if (Continuity)
             {
-                drhodt[i] += rhoPred[i]*m[j]/rhoPred[j]*F*vr;
-                nd[i] += W;
+                drho += dj.mByRho*F*vr;
+                nsum += W;
             }
-
-            if (halfEps > 0)
+            if (XSPH)
             {
-                dxXSPH[i] -=
-                    (halfEps*2*m[j]/(rhoPred[i] + rhoPred[j])*W)*vij;
+                const scalar w = halfEps*2*dj.m/(di.rho + dj.rho)*W;
+                xx -= w*vx;
+                xy -= w*vy;
+                xz -= w*vz;
             }
+            ++count;
+        }
+    };
 
-            ++nNeigh[i];
+    struct gatherRates
+    {
+        const pairData* __restrict__ pdp;
+        const sphKernel& kernel;
+        scalar h, eta2, halfEps, alpha, beta, W0;
+        vectorField& dUdt;
+        scalarField& drhodt;
+        scalarField& dedt;
+        vectorField& dxXSPH;
+        scalarField& nd;
+        labelList& nNeigh;
+
+        accumulator begin(const label i) const
+        {
+            return accumulator
+            (
+                pdp[i], kernel, pdp, h, eta2, halfEps, alpha, beta
+            );
+        }
+
+        void end(const label i, const accumulator& a) const
+        {
+            dUdt[i] = vector(a.ax, a.ay, a.az);
+            dedt[i] = a.de;
+            if (Continuity)
+            {
+                drhodt[i] = pdp[i].rho*a.drho;
+                nd[i] = W0 + a.nsum;
+            }
+            else
+            {
+                drhodt[i] = 0;
+            }
+            dxXSPH[i] = vector(a.xx, a.xy, a.xz);
+            nNeigh[i] = a.count;
+        }
+    };
+
+    neighbours_.gather
+    (
+        cloud_.x,
+        kernel.rSupport2(),
+        gatherRates
+        {
+            pdp, kernel, h, eta2, halfEps, alpha, beta, W0,
+            dUdt, drhodt, dedt, dxXSPH, nd, nNeigh
         }
     );
 
-    if (!internalEnergy_)
-    {
-        dedt = Zero;
-    }
-
-    nPairs_ = sum(nNeigh);
+    lastLoopPairs_ = sum(nNeigh);
 }
 
 
@@ -245,6 +391,7 @@ void Foam::sphSystem::reinitialiseDensity()
 {
     scalarField rhoNew;
     reinit_->correct(cloud_, neighbours_, *kernel_, rhoNew);
+    nPairs_ += reinit_->nLoops()*lastLoopPairs_;
     cloud_.rho = rhoNew;
 
     // Rates consistent with the new density
@@ -260,6 +407,7 @@ void Foam::sphSystem::reinitialiseDensity()
 void Foam::sphSystem::start()
 {
     stepIndex_ = 0;
+    nPairs_ = 0;
     removeOutside();
     updateNeighbours();
 
@@ -285,6 +433,7 @@ void Foam::sphSystem::evolve(const scalar dt)
 {
     const scalar halfDt = 0.5*dt;
     const bool continuity = (treatment_ == densityTreatment::continuity);
+    nPairs_ = 0;
 
     // Kick: half step with the rates of the last evaluation
     vectorField& U = cloud_.U;

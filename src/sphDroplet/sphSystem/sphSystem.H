@@ -100,8 +100,12 @@ private:
         label nRemoved_;
         scalar massRemoved_;
 
-        //- Pair interactions of the last rate evaluation
+        //- Pair visits of all neighbour loops of the last step (a gather
+        //  visits each pair from both sides)
         label nPairs_;
+
+        //- Pair visits of one neighbour loop at the current positions
+        label lastLoopPairs_;
 
 
     // Private member functions
@@ -118,6 +122,10 @@ private:
             scalarField& rhoPred,
             const scalarField& ePred
         );
+
+        //- The pair loop of the rates, for the given options
+        template<bool Continuity, bool Viscous, bool XSPH>
+        void forceLoop(const vectorField& Upred, const scalarField& rhoPred);
 
         //- Remove the particles outside the domain; return how many
         label removeOutside();

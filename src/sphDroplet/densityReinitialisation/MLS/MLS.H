@@ -36,6 +36,11 @@ public:
 
     explicit MLS(const dictionary& dict);
 
+    virtual label nLoops() const
+    {
+        return 2;
+    }
+
     virtual void correct
     (
         const sphParticles& cloud,

@@ -77,6 +77,9 @@ public:
             return interval_ > 0 && stepIndex % interval_ == 0;
         }
 
+        //- Neighbour loops that correct() runs (for pair counts)
+        virtual label nLoops() const = 0;
+
         //- The re-initialised density of every particle, from the cloud
         //  sorted by the neighbour list
         virtual void correct

@@ -27,6 +27,11 @@ public:
 
     explicit none(const dictionary& dict);
 
+    virtual label nLoops() const
+    {
+        return 0;
+    }
+
     virtual void correct
     (
         const sphParticles& cloud,

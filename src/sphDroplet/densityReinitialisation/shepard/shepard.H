@@ -32,6 +32,11 @@ public:
 
     explicit shepard(const dictionary& dict);
 
+    virtual label nLoops() const
+    {
+        return 1;
+    }
+
     virtual void correct
     (
         const sphParticles& cloud,

@@ -29,6 +29,11 @@ public:
 
     explicit summation(const dictionary& dict);
 
+    virtual label nLoops() const
+    {
+        return 1;
+    }
+
     virtual void correct
     (
         const sphParticles& cloud,
