@@ -113,3 +113,19 @@ if (sph.cloud().size() == 0)
 }
 
 const sphVTKWriter vtkWriter(runTime, cloudName);
+
+// The cloud, registered for the function objects of controlDict
+const sphCloudObject cloudObject
+(
+    IOobject
+    (
+        cloudName,
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE,
+        true
+    ),
+    sph,
+    drops
+);

@@ -32,6 +32,7 @@ Description
 #include "sphCloudIO.H"
 #include "sphVTKWriter.H"
 #include "sphHistory.H"
+#include "sphCloudObject.H"
 
 #include <omp.h>
 #include <chrono>
@@ -91,30 +92,26 @@ int main(int argc, char *argv[])
 
         const bool writing = runTime.writeTime();
         const bool logging =
-            writing || (sph.stepIndex() % logInterval == 0) || !runTime.run();
+            writing || (sph.stepIndex() % logInterval == 0) || runTime.value() >= endTime - 0.5*runTime.deltaTValue();
 
         if (writing)
         {
             // Particles in the bounding box but in no cell have left the mesh
-            const sphParticles& cloud = sph.cloud();
-            boolList inMesh(cloud.size());
-            labelList cells(cloud.size());
-            forAll(cloud.x, i)
+            labelList cells(sph.cloud().size());
+            boolList inMesh(cells.size());
+            forAll(cells, i)
             {
-                cells[i] = mesh.findCell(cloud.x[i]);
+                cells[i] = mesh.findCell(sph.cloud().x[i]);
                 inMesh[i] = (cells[i] >= 0);
             }
             if (sph.removeParticles(inMesh, "that left the mesh"))
             {
-                label k = 0;
-                forAll(inMesh, i)
+                // Removal reorders the cloud
+                cells.setSize(sph.cloud().size());
+                forAll(cells, i)
                 {
-                    if (inMesh[i])
-                    {
-                        cells[k++] = cells[i];
-                    }
+                    cells[i] = mesh.findCell(sph.cloud().x[i]);
                 }
-                cells.setSize(k);
             }
 
             const scalarField p(sph.pressure());

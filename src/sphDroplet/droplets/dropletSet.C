@@ -2,6 +2,7 @@
 #include "sphDictionaryCheck.H"
 #include "mathematicalConstants.H"
 #include "SortableList.H"
+#include "Random.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -11,9 +12,22 @@ Foam::dropletSet::dropletSet(const dictionary& dict)
     centres_(),
     semiAxes_(),
     velocities_(),
-    dx_(0)
+    dx_(0),
+    jitter_(dict.getOrDefault<scalar>("jitter", 0)),
+    seed_(dict.getOrDefault<label>("seed", 1))
 {
-    sphTools::checkKeywords(dict, {"spacing", "particlesPerDrop", "drops"});
+    sphTools::checkKeywords
+    (
+        dict,
+        {"spacing", "particlesPerDrop", "drops", "jitter", "seed"}
+    );
+    if (jitter_ < 0 || jitter_ >= 0.5)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'jitter' in " << dict.name()
+            << " must be in [0, 0.5), but is " << jitter_ << nl
+            << exit(FatalIOError);
+    }
 
     const dictionary& dropsDict = dict.subDict("drops");
     names_ = dropsDict.toc();
@@ -187,6 +201,7 @@ Foam::sphParticles Foam::dropletSet::particles
 
     sphParticles cloud;
     label nTotal = 0;
+    Random rnd(seed_);
 
     forAll(names_, d)
     {
@@ -211,6 +226,12 @@ Foam::sphParticles Foam::dropletSet::particles
         forAll(lattice, k)
         {
             drop.x[k] = centres_[d] + lattice[k];
+            if (jitter_ > 0)
+            {
+                drop.x[k] +=
+                    2*jitter_*dx_
+                   *(rnd.sample01<vector>() - vector::uniform(0.5));
+            }
             drop.U[k] = velocities_[d];
             drop.rho[k] = rho0;
             drop.e[k] = 0;

@@ -9,6 +9,9 @@ Description
 
     \verbatim
         particlesPerDrop 4700;          // or: spacing 1.44e-6; [m]
+        jitter          0;              // optional: random displacement of
+                                        // the lattice points, fraction of dx
+        seed            1;              // optional: of the jitter
         drops
         {
             left
@@ -27,6 +30,10 @@ Description
     ellipsoid's normalised radius), so the largest drop holds exactly N
     particles and every drop's particle volume N_d dx^3 matches its volume.
     Each particle has mass rho0 dx^3, density rho0 and the drop's velocity.
+    The lattices of two equal drops are mirror images; a jitter (a uniform
+    random displacement of up to jitter*dx in each direction, reproducible
+    from its seed) breaks that symmetry, which otherwise keeps every
+    particle on its own side of a head-on contact plane.
 
     Checked, each with a FatalIOError naming the file and the entry: unknown
     or missing entries, non-positive sizes, zero particles, overlapping drops
@@ -61,6 +68,12 @@ class dropletSet
 
         //- Particle spacing [m]
         scalar dx_;
+
+        //- Random displacement of the lattice points, fraction of dx
+        scalar jitter_;
+
+        //- Seed of the jitter
+        label seed_;
 
 
     // Private member functions

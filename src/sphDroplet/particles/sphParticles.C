@@ -9,7 +9,9 @@ void reorderList(ListType& list, const Foam::labelList& newToOld)
 {
     ListType old(std::move(list));
     list.setSize(newToOld.size());
-    forAll(newToOld, k)
+    const Foam::label n = newToOld.size();
+    #pragma omp parallel for schedule(static)
+    for (Foam::label k = 0; k < n; ++k)
     {
         list[k] = old[newToOld[k]];
     }

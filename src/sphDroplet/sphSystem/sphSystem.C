@@ -379,11 +379,13 @@ void Foam::sphSystem::forceLoop
 Foam::label Foam::sphSystem::removeOutside()
 {
     boolList keepFlags(cloud_.size(), true);
+    bool allIn = true;
     forAll(cloud_.x, i)
     {
         keepFlags[i] = domain_.contains(cloud_.x[i]);
+        allIn = allIn && keepFlags[i];
     }
-    return removeParticles(keepFlags, "that left the mesh bounds");
+    return allIn ? 0 : removeParticles(keepFlags, "that left the mesh bounds");
 }
 
 
@@ -435,44 +437,74 @@ void Foam::sphSystem::evolve(const scalar dt)
     const bool continuity = (treatment_ == densityTreatment::continuity);
     nPairs_ = 0;
 
-    // Kick: half step with the rates of the last evaluation
-    vectorField& U = cloud_.U;
-    scalarField& rho = cloud_.rho;
-    scalarField& e = cloud_.e;
-
-    U += halfDt*cloud_.dUdt;
-    e += halfDt*cloud_.dedt;
-    if (continuity)
+    // Kick: half step with the rates of the last evaluation, and drift
+    // with the XSPH-corrected velocity
+    const label n0 = cloud_.size();
     {
-        rho += halfDt*cloud_.drhodt;
-    }
+        vector* __restrict__ x = cloud_.x.data();
+        vector* __restrict__ U = cloud_.U.data();
+        scalar* __restrict__ rho = cloud_.rho.data();
+        scalar* __restrict__ e = cloud_.e.data();
+        const vector* __restrict__ dUdt = cloud_.dUdt.cdata();
+        const vector* __restrict__ dxX = cloud_.dxXSPH.cdata();
+        const scalar* __restrict__ drhodt = cloud_.drhodt.cdata();
+        const scalar* __restrict__ dedt = cloud_.dedt.cdata();
 
-    // Drift, with the XSPH-corrected velocity
-    cloud_.x += dt*(U + cloud_.dxXSPH);
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n0; ++i)
+        {
+            U[i] += halfDt*dUdt[i];
+            e[i] += halfDt*dedt[i];
+            if (continuity)
+            {
+                rho[i] += halfDt*drhodt[i];
+            }
+            x[i] += dt*(U[i] + dxX[i]);
+        }
+    }
 
     removeOutside();
     updateNeighbours();
 
     // Predicted end-of-step state for the new rates
-    const vectorField Upred(U + halfDt*cloud_.dUdt);
-    const scalarField ePred(e + halfDt*cloud_.dedt);
-    scalarField rhoPred
-    (
-        continuity ? scalarField(rho + halfDt*cloud_.drhodt) : scalarField(rho)
-    );
+    const label n = cloud_.size();
+    vectorField Upred(n);
+    scalarField ePred(n), rhoPred(n);
+    {
+        const vectorField& U = cloud_.U;
+        const scalarField& rho = cloud_.rho;
+        const scalarField& e = cloud_.e;
+        const vectorField& dUdt = cloud_.dUdt;
+        const scalarField& drhodt = cloud_.drhodt;
+        const scalarField& dedt = cloud_.dedt;
+
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            Upred[i] = U[i] + halfDt*dUdt[i];
+            ePred[i] = e[i] + halfDt*dedt[i];
+            rhoPred[i] = continuity ? rho[i] + halfDt*drhodt[i] : rho[i];
+        }
+    }
 
     computeRates(Upred, rhoPred, ePred);
 
     // Kick: second half step with the new rates
-    U += halfDt*cloud_.dUdt;
-    e += halfDt*cloud_.dedt;
-    if (continuity)
     {
-        rho += halfDt*cloud_.drhodt;
-    }
-    else
-    {
-        rho = rhoPred;
+        vector* __restrict__ U = cloud_.U.data();
+        scalar* __restrict__ rho = cloud_.rho.data();
+        scalar* __restrict__ e = cloud_.e.data();
+        const vector* __restrict__ dUdt = cloud_.dUdt.cdata();
+        const scalar* __restrict__ drhodt = cloud_.drhodt.cdata();
+        const scalar* __restrict__ dedt = cloud_.dedt.cdata();
+
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            U[i] += halfDt*dUdt[i];
+            e[i] += halfDt*dedt[i];
+            rho[i] = continuity ? rho[i] + halfDt*drhodt[i] : rhoPred[i];
+        }
     }
 
     ++stepIndex_;
@@ -489,7 +521,11 @@ Foam::scalar Foam::sphSystem::stableDeltaT(const scalar maxCo) const
     const scalar h = kernel_->h();
     scalar sigMax = SMALL;
     scalar aMax2 = 0;
-    forAll(cloud_.x, i)
+    const label n = cloud_.size();
+
+    // max is independent of the order: the same on any thread count
+    #pragma omp parallel for reduction(max: sigMax, aMax2) schedule(static)
+    for (label i = 0; i < n; ++i)
     {
         // Sound speed of the current state, not the cached prediction, so
         // that a restart takes the same step
@@ -542,6 +578,9 @@ Foam::label Foam::sphSystem::removeParticles
         massRemoved_ += mOut;
         Info<< "    Removed " << nOut << " particles (mass " << mOut
             << " kg) " << reason.c_str() << endl;
+
+        // Keep the neighbour list in step with the cloud
+        updateNeighbours();
     }
     return nOut;
 }

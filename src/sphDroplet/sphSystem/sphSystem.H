@@ -223,6 +223,19 @@ public:
         {
             return treatment_;
         }
+
+        //- Monaghan's linear artificial viscosity coefficient
+        scalar alpha() const
+        {
+            return alpha_;
+        }
+
+        //- Kinematic viscosity equivalent to the artificial viscosity in 3D,
+        //  nu = alpha c0 h/10 (Monaghan 2005)
+        scalar artificialNu() const
+        {
+            return alpha_*eos_->c0()*kernel_->h()/10;
+        }
 };
 
 } // End namespace Foam

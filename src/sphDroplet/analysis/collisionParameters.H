@@ -1,0 +1,74 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Class
+    Foam::collisionParameters
+
+Description
+    The parameters of a binary collision from the first two drops of
+    constant/dropletProperties (Ashgriz & Poo 1990 conventions):
+      - d_s, d_l: the smaller and larger (volume-equivalent) diameters,
+        size ratio Delta = d_s/d_l;
+      - V_r: the relative velocity;
+      - B = 2X/(d_s + d_l), X the offset of the centres perpendicular to the
+        relative velocity;
+      - the initial contact plane: normal along the line of centres, through
+        the point that divides it in the ratio of the radii, moving with the
+        centre-of-mass velocity;
+      - We = rho V_r^2 d_s/sigma, Re = rho V_r d_s/mu,
+        Oh = mu/sqrt(rho sigma d_s).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef collisionParameters_H
+#define collisionParameters_H
+
+#include "dropletSet.H"
+
+namespace Foam
+{
+
+struct collisionParameters
+{
+    scalar dSmall = 0, dLarge = 0;
+    scalar sizeRatio = 1;
+    scalar relativeVelocity = 0;
+    scalar impactParameter = 0;
+
+    //- Contact plane at t = 0, its normal and velocity
+    point planePoint = Zero;
+    vector planeNormal = vector(1, 0, 0);
+    vector planeVelocity = Zero;
+
+    //- Mass of each drop at t = 0 (from its volume and rho0)
+    scalarField dropMass;
+
+    collisionParameters(const dropletSet& drops, const scalar rho0);
+
+    //- Signed distance of x from the contact plane at time t (> 0 on the
+    //  side of drop 1)
+    scalar planeDistance(const point& x, const scalar t) const
+    {
+        return (x - planePoint - t*planeVelocity) & planeNormal;
+    }
+
+    scalar weber(const scalar rho, const scalar sigma) const
+    {
+        return sigma > 0 ? rho*sqr(relativeVelocity)*dSmall/sigma : GREAT;
+    }
+
+    scalar reynolds(const scalar rho, const scalar mu) const
+    {
+        return mu > 0 ? rho*relativeVelocity*dSmall/mu : GREAT;
+    }
+
+    scalar ohnesorge(const scalar rho, const scalar mu, const scalar sigma)
+    const
+    {
+        return sigma > 0 ? mu/Foam::sqrt(rho*sigma*dSmall) : GREAT;
+    }
+};
+
+} // End namespace Foam
+
+#endif

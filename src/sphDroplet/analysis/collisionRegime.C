@@ -1,0 +1,110 @@
+#include "collisionRegime.H"
+
+const Foam::Enum<Foam::collisionRegime::regime>
+Foam::collisionRegime::names
+({
+    { regime::none, "none" },
+    { regime::coalescence, "coalescence" },
+    { regime::flocculation, "flocculation" },
+    { regime::fragmentation, "fragmentation" },
+    { regime::bouncing, "bouncing" },
+    { regime::reflexiveSeparation, "reflexiveSeparation" },
+    { regime::stretchingSeparation, "stretchingSeparation" },
+});
+
+
+Foam::collisionRegime::collisionRegime(const dictionary& dict)
+:
+    satelliteMassFraction_
+    (
+        dict.getOrDefault<scalar>("satelliteMassFraction", 0.1)
+    ),
+    minSatelliteParticles_
+    (
+        dict.getOrDefault<label>("minSatelliteParticles", 2)
+    ),
+    mixingThreshold_(dict.getOrDefault<scalar>("mixingThreshold", 0.02)),
+    reflexiveMaxB_(dict.getOrDefault<scalar>("reflexiveMaxB", 0.3))
+{
+    if (satelliteMassFraction_ <= 0 || satelliteMassFraction_ >= 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'satelliteMassFraction' in " << dict.name()
+            << " must be in (0, 1), but is " << satelliteMassFraction_ << nl
+            << exit(FatalIOError);
+    }
+    if (minSatelliteParticles_ < 1 || mixingThreshold_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entries 'minSatelliteParticles' and 'mixingThreshold' in "
+            << dict.name() << " must be positive" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::collisionRegime::counts Foam::collisionRegime::count
+(
+    const List<sphCluster>& clusters,
+    const scalar smallestDropMass
+) const
+{
+    counts c;
+    for (const sphCluster& cl : clusters)
+    {
+        if (cl.mass >= satelliteMassFraction_*smallestDropMass)
+        {
+            ++c.nDrops;
+        }
+        else if (cl.nParticles >= minSatelliteParticles_)
+        {
+            ++c.nSatellites;
+        }
+        else
+        {
+            ++c.nStrays;
+        }
+    }
+    return c;
+}
+
+
+Foam::collisionRegime::regime Foam::collisionRegime::classify
+(
+    const List<sphCluster>& clusters,
+    const scalar smallestDropMass,
+    const scalar mixingIndex,
+    const bool everMerged,
+    const bool everTouched,
+    const scalar impactParameter
+) const
+{
+    const counts c = count(clusters, smallestDropMass);
+
+    if (!everTouched)
+    {
+        return regime::none;
+    }
+
+    if (c.nDrops <= 1)
+    {
+        if (c.nSatellites > 0)
+        {
+            return regime::fragmentation;
+        }
+        return
+            mixingIndex >= mixingThreshold_
+          ? regime::coalescence
+          : regime::flocculation;
+    }
+
+    // Two or more drops again
+    if (!everMerged || mixingIndex < mixingThreshold_)
+    {
+        return regime::bouncing;
+    }
+    return
+        impactParameter < reflexiveMaxB_
+      ? regime::reflexiveSeparation
+      : regime::stretchingSeparation;
+}

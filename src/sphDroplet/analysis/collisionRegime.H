@@ -1,0 +1,115 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Class
+    Foam::collisionRegime
+
+Description
+    Classifies the outcome of a binary collision from the clusters, the
+    mixing index and what happened before (whether the drops ever formed
+    one cluster):
+
+      - none: the drops have not touched;
+      - coalescence: one body, and at least mixingThreshold of the
+        particles of each drop crossed the initial contact plane;
+      - flocculation: one body (the drops stay attached) without that
+        penetration, as in the paper at We 0.18;
+      - fragmentation: one body and satellite drops;
+      - bouncing: the drops touched and separated without mixing;
+      - reflexiveSeparation / stretchingSeparation: the drops merged and
+        separated again; reflexive for impact parameters below
+        reflexiveMaxB, stretching above.
+
+    A major drop is a cluster of at least satelliteMassFraction of the
+    smallest initial drop's mass; a satellite is a smaller cluster of at
+    least minSatelliteParticles particles (single stray particles are
+    counted as strays, not satellites).
+
+    \verbatim
+        satelliteMassFraction   0.1;
+        minSatelliteParticles   2;
+        mixingThreshold         0.02;
+        reflexiveMaxB           0.3;
+    \endverbatim
+
+SourceFiles
+    collisionRegime.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef collisionRegime_H
+#define collisionRegime_H
+
+#include "clusterAnalysis.H"
+#include "dictionary.H"
+#include "Enum.H"
+
+namespace Foam
+{
+
+class collisionRegime
+{
+public:
+
+    enum class regime
+    {
+        none,
+        coalescence,
+        flocculation,
+        fragmentation,
+        bouncing,
+        reflexiveSeparation,
+        stretchingSeparation
+    };
+
+    static const Enum<regime> names;
+
+    //- Counts of a classification
+    struct counts
+    {
+        label nDrops = 0;
+        label nSatellites = 0;
+        label nStrays = 0;
+    };
+
+
+private:
+
+    scalar satelliteMassFraction_;
+    label minSatelliteParticles_;
+    scalar mixingThreshold_;
+    scalar reflexiveMaxB_;
+
+
+public:
+
+    //- Construct from the thresholds (all optional)
+    explicit collisionRegime(const dictionary& dict);
+
+    //- Major drops, satellites and strays among the clusters
+    counts count
+    (
+        const List<sphCluster>& clusters,
+        const scalar smallestDropMass
+    ) const;
+
+    //- The regime
+    regime classify
+    (
+        const List<sphCluster>& clusters,
+        const scalar smallestDropMass,
+        const scalar mixingIndex,
+        const bool everMerged,
+        const bool everTouched,
+        const scalar impactParameter
+    ) const;
+
+    scalar mixingThreshold() const
+    {
+        return mixingThreshold_;
+    }
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,228 @@
+#include "collisionOutcome.H"
+#include "dropPressure.H"
+#include "OFstream.H"
+#include "Time.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(collisionOutcome, 0);
+    addToRunTimeSelectionTable(functionObject, collisionOutcome, dictionary);
+}
+}
+
+
+Foam::functionObjects::collisionOutcome::collisionOutcome
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    sphFunctionObject(name, runTime, dict, typeName),
+    classifier_(dict),
+    everTouched_(false),
+    everMerged_(false),
+    touchTime_(-1),
+    mergeTime_(-1),
+    regime_("none"),
+    counts_(),
+    mixing0_(0),
+    mixing1_(0),
+    lastTime_(runTime.value())
+{
+    openHistory
+    (
+        "outcome",
+        "Time nClusters nDrops nSatellites nStrays mixing0 mixing1 "
+        "regime a1 b1 c1 massFraction1 pCentre1"
+    );
+}
+
+
+bool Foam::functionObjects::collisionOutcome::execute()
+{
+    const sphCloudObject& obj = cloud();
+    const sphSystem& sph = obj.system();
+    const sphParticles& c = sph.cloud();
+    const collisionParameters& par = obj.parameters();
+    const clusterAnalysis& ca = obj.clusters();
+    const List<sphCluster>& clusters = ca.clusters();
+    const scalar t = time_.value();
+    lastTime_ = t;
+
+    if (clusters.empty())
+    {
+        return true;
+    }
+
+    // Mixing: particles of drop 0 on the side of drop 1, and vice versa
+    label n0 = 0, n1 = 0, cross0 = 0, cross1 = 0;
+    forAll(c.x, i)
+    {
+        const scalar s = par.planeDistance(c.x[i], t);
+        if (c.dropId[i] == 0)
+        {
+            ++n0;
+            cross0 += (s > 0);
+        }
+        else if (c.dropId[i] == 1)
+        {
+            ++n1;
+            cross1 += (s < 0);
+        }
+    }
+    mixing0_ = n0 ? scalar(cross0)/n0 : 0;
+    mixing1_ = n1 ? scalar(cross1)/n1 : 0;
+    const scalar mixing = 0.5*(mixing0_ + mixing1_);
+
+    bool touching = false;
+    for (const sphCluster& cl : clusters)
+    {
+        touching = touching || cl.nDropsIn() >= 2;
+    }
+    if (touching && !everTouched_)
+    {
+        everTouched_ = true;
+        touchTime_ = t;
+    }
+    if
+    (
+        touching && !everMerged_
+     && min(mixing0_, mixing1_) >= classifier_.mixingThreshold()
+    )
+    {
+        everMerged_ = true;
+        mergeTime_ = t;
+    }
+
+    const scalar smallest = min(par.dropMass);
+    counts_ = classifier_.count(clusters, smallest);
+    regime_ = collisionRegime::names
+    [
+        classifier_.classify
+        (
+            clusters,
+            smallest,
+            min(mixing0_, mixing1_),
+            everMerged_,
+            everTouched_,
+            par.impactParameter
+        )
+    ];
+
+    // Centre pressure of the largest drop, while it is one body
+    const scalarField p(sph.pressure());
+    const scalar pc = dropPressure::centrePressure
+    (
+        c, p, sph.kernel(), ca.clusterOf(), 0, clusters[0].centre
+    );
+    if (clusters[0].nDropsIn() >= 2 || par.dropMass.size() == 1)
+    {
+        pCentreTimes_.append(t);
+        pCentres_.append(pc);
+        radii_.append(dropPressure::clusterRadius(c, ca.clusterOf(), 0));
+    }
+
+    const sphCluster& big = clusters[0];
+    historyPtr_()
+        << t << tab << clusters.size() << tab << counts_.nDrops << tab
+        << counts_.nSatellites << tab << counts_.nStrays << tab
+        << mixing0_ << tab << mixing1_ << tab << regime_ << tab
+        << big.semiAxes.x() << tab << big.semiAxes.y() << tab
+        << big.semiAxes.z() << tab << big.mass/sum(par.dropMass) << tab
+        << pc << endl;
+
+    Log << type() << " " << name() << ": " << regime_ << ", "
+        << counts_.nDrops << " drops, " << counts_.nSatellites
+        << " satellites, mixing " << mixing0_ << " " << mixing1_ << endl;
+
+    return true;
+}
+
+
+void Foam::functionObjects::collisionOutcome::writeSummary() const
+{
+    const sphCloudObject& obj = cloud();
+    const sphSystem& sph = obj.system();
+    const collisionParameters& par = obj.parameters();
+    const scalar rho0 = sph.eos().rho0();
+
+    // Time average of the centre pressure over the last half of the samples
+    scalar pc = 0, R = 0;
+    const label nS = pCentres_.size();
+    if (nS)
+    {
+        label k0 = nS/2;
+        for (label k = k0; k < nS; ++k)
+        {
+            pc += pCentres_[k];
+            R += radii_[k];
+        }
+        pc /= (nS - k0);
+        R /= (nS - k0);
+    }
+    const scalar sigma = max(pc, 0)*R/2;       // Young-Laplace, 3D
+    const scalar sigmaPaper = max(pc, 0)*R;    // the paper's eq. (21)
+    const scalar mu = rho0*sph.artificialNu();
+
+    mkDir(outputDir());
+    OFstream os(outputDir()/"outcome");
+    os.precision(8);
+    IOobject::writeBanner(os);
+    os  << "FoamFile" << nl << "{" << nl
+        << "    version     2.0;" << nl
+        << "    format      ascii;" << nl
+        << "    class       dictionary;" << nl
+        << "    object      outcome;" << nl
+        << "}" << nl;
+    IOobject::writeDivider(os);
+    os  << nl
+        << "// Collision outcome of sphDropletFoam at t = " << lastTime_
+        << " s" << nl << nl
+        << "regime              " << regime_ << ";" << nl
+        << "time                " << lastTime_ << ";" << nl
+        << "nDrops              " << counts_.nDrops << ";" << nl
+        << "nSatellites         " << counts_.nSatellites << ";" << nl
+        << "nStrays             " << counts_.nStrays << ";" << nl
+        << "mixingIndex         " << 0.5*(mixing0_ + mixing1_) << ";" << nl
+        << "mixingIndexDrops    (" << mixing0_ << " " << mixing1_ << ");"
+        << nl
+        << "touchTime           " << touchTime_ << ";" << nl
+        << "mergeTime           " << mergeTime_ << ";" << nl
+        << "relativeVelocity    " << par.relativeVelocity << ";" << nl
+        << "diameter            " << par.dSmall << ";" << nl
+        << "impactParameter     " << par.impactParameter << ";" << nl
+        << "sizeRatio           " << par.sizeRatio << ";" << nl
+        << "pCentre             " << pc << ";" << nl
+        << "dropRadius          " << R << ";" << nl
+        << "sigmaLaplace        " << sigma << ";"
+        << "   // Young-Laplace: pCentre = 2 sigma/R" << nl
+        << "sigmaPaper          " << sigmaPaper << ";"
+        << "   // paper's eq. (21): pCentre = sigma/R" << nl
+        << "weberNumber         " << par.weber(rho0, sigma) << ";" << nl
+        << "weberNumberPaper    " << par.weber(rho0, sigmaPaper) << ";" << nl
+        << "viscosity           " << mu << ";"
+        << "   // equivalent of the artificial viscosity" << nl
+        << "reynoldsNumber      " << par.reynolds(rho0, mu) << ";" << nl
+        << "ohnesorgeNumber     " << par.ohnesorge(rho0, mu, sigma) << ";"
+        << nl << nl;
+    IOobject::writeEndDivider(os);
+}
+
+
+bool Foam::functionObjects::collisionOutcome::write()
+{
+    writeSummary();
+    return true;
+}
+
+
+bool Foam::functionObjects::collisionOutcome::end()
+{
+    // Time executes the function objects once more before end()
+    writeSummary();
+    return true;
+}

@@ -1,0 +1,115 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Class
+    Foam::functionObjects::collisionOutcome
+
+Description
+    The outcome of a binary drop collision, measured on the SPH cloud:
+      - connected clusters of particles (linked within the kernel support),
+        each with mass, centre, velocity and principal semi-axes;
+      - the mixing (penetration) index: the fraction of each drop's
+        particles that have crossed the initial contact plane (which moves
+        with the centre of mass);
+      - the regime (Foam::collisionRegime: coalescence, flocculation,
+        fragmentation, bouncing, reflexive or stretching separation).
+
+    Output:
+      - postProcessing/<name>/<startTime>/outcome.dat, a time history;
+      - postProcessing/<name>/<startTime>/outcome, a summary dictionary that
+        foamDictionary reads (rewritten at each write time and at the end):
+        regime, nDrops, nSatellites, weberNumber, reynoldsNumber,
+        ohnesorgeNumber, impactParameter, sizeRatio, sigmaLaplace, pCentre,
+        mixingIndex, and more.
+
+    sigmaLaplace is measured as in the paper, from the pressure at the
+    centre of the largest drop, with Young-Laplace in 3D (Delta p = 2
+    sigma/R); weberNumber uses it, weberNumberPaper uses the paper's eq. (21)
+    (Delta p = sigma/R), which doubles We. Since sigma comes from the cloud
+    itself, it is the time average of the centre pressure over the last half
+    of the executions that found one body. reynoldsNumber uses the
+    viscosity equivalent to the artificial viscosity, mu = rho0 alpha c0 h/10.
+
+    \verbatim
+    collisionOutcome
+    {
+        type            collisionOutcome;
+        libs            (sphFunctionObjects);
+        executeControl  timeStep;
+        executeInterval 50;
+        writeControl    writeTime;
+
+        // Regime thresholds (optional; these are the defaults)
+        satelliteMassFraction   0.1;
+        minSatelliteParticles   2;
+        mixingThreshold         0.02;
+        reflexiveMaxB           0.3;
+    }
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_collisionOutcome_H
+#define functionObjects_collisionOutcome_H
+
+#include "sphFunctionObject.H"
+#include "collisionRegime.H"
+#include "DynamicList.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+class collisionOutcome
+:
+    public sphFunctionObject
+{
+    collisionRegime classifier_;
+
+    // State of the run
+
+        bool everTouched_;
+        bool everMerged_;
+        scalar touchTime_;
+        scalar mergeTime_;
+
+        //- Centre pressures and times while the drops form one body
+        DynamicList<scalar> pCentreTimes_;
+        DynamicList<scalar> pCentres_;
+        DynamicList<scalar> radii_;
+
+        //- The last analysis
+        word regime_;
+        collisionRegime::counts counts_;
+        scalar mixing0_, mixing1_;
+        scalar lastTime_;
+
+    //- Write the summary dictionary
+    void writeSummary() const;
+
+
+public:
+
+    TypeName("collisionOutcome");
+
+    collisionOutcome
+    (
+        const word& name,
+        const Time& runTime,
+        const dictionary& dict
+    );
+
+    virtual ~collisionOutcome() = default;
+
+    virtual bool execute();
+
+    virtual bool write();
+
+    virtual bool end();
+};
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
