@@ -1,6 +1,7 @@
 #include "collisionOutcome.H"
 #include "dropPressure.H"
 #include "OFstream.H"
+#include "OStringStream.H"
 #include "Time.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -21,7 +22,7 @@ Foam::functionObjects::collisionOutcome::collisionOutcome
     const dictionary& dict
 )
 :
-    sphFunctionObject(name, runTime, dict, typeName),
+    sphFunctionObject(name, runTime, dict, "outcome"),
     classifier_(dict),
     everTouched_(false),
     everMerged_(false),
@@ -33,9 +34,8 @@ Foam::functionObjects::collisionOutcome::collisionOutcome
     mixing1_(0),
     lastTime_(runTime.value())
 {
-    openHistory
+    writeColumns
     (
-        "outcome",
         "Time nClusters nDrops nSatellites nStrays mixing0 mixing1 "
         "regime a1 b1 c1 massFraction1 pCentre1"
     );
@@ -127,7 +127,7 @@ bool Foam::functionObjects::collisionOutcome::execute()
     }
 
     const sphCluster& big = clusters[0];
-    historyPtr_()
+    file()
         << t << tab << clusters.size() << tab << counts_.nDrops << tab
         << counts_.nSatellites << tab << counts_.nStrays << tab
         << mixing0_ << tab << mixing1_ << tab << regime_ << tab
@@ -168,6 +168,20 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
     const scalar sigmaPaper = max(pc, 0)*R;    // the paper's eq. (21)
     const scalar mu = rho0*sph.artificialNu();
 
+    // -1 marks a number that the run cannot define (no positive Laplace
+    // pressure, or no viscosity)
+    auto defined = [](const bool ok, const scalar value)
+    {
+        if (!ok)
+        {
+            return word("-1;   // undefined");
+        }
+        OStringStream oss;
+        oss.precision(8);
+        oss << value << ';';
+        return word(oss.str());
+    };
+
     mkDir(outputDir());
     OFstream os(outputDir()/"outcome");
     os.precision(8);
@@ -202,12 +216,16 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
         << "   // Young-Laplace: pCentre = 2 sigma/R" << nl
         << "sigmaPaper          " << sigmaPaper << ";"
         << "   // paper's eq. (21): pCentre = sigma/R" << nl
-        << "weberNumber         " << par.weber(rho0, sigma) << ";" << nl
-        << "weberNumberPaper    " << par.weber(rho0, sigmaPaper) << ";" << nl
+        << "weberNumber         " << defined(sigma > 0, par.weber(rho0, sigma))
+        << nl
+        << "weberNumberPaper    "
+        << defined(sigma > 0, par.weber(rho0, sigmaPaper)) << nl
         << "viscosity           " << mu << ";"
         << "   // equivalent of the artificial viscosity" << nl
-        << "reynoldsNumber      " << par.reynolds(rho0, mu) << ";" << nl
-        << "ohnesorgeNumber     " << par.ohnesorge(rho0, mu, sigma) << ";"
+        << "reynoldsNumber      " << defined(mu > 0, par.reynolds(rho0, mu))
+        << nl
+        << "ohnesorgeNumber     "
+        << defined(sigma > 0 && mu > 0, par.ohnesorge(rho0, mu, sigma))
         << nl << nl;
     IOobject::writeEndDivider(os);
 }

@@ -19,11 +19,10 @@ Foam::functionObjects::dropShape::dropShape
     const dictionary& dict
 )
 :
-    sphFunctionObject(name, runTime, dict, typeName)
+    sphFunctionObject(name, runTime, dict, "shape")
 {
-    openHistory
+    writeColumns
     (
-        "shape",
         "Time a b c centre_x centre_y centre_z massFraction nClusters"
     );
 }
@@ -39,7 +38,7 @@ bool Foam::functionObjects::dropShape::execute()
     }
 
     const sphCluster& big = clusters[0];
-    historyPtr_()
+    file()
         << time_.value() << tab
         << big.semiAxes.x() << tab << big.semiAxes.y() << tab
         << big.semiAxes.z() << tab

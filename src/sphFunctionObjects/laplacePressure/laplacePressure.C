@@ -20,12 +20,11 @@ Foam::functionObjects::laplacePressure::laplacePressure
     const dictionary& dict
 )
 :
-    sphFunctionObject(name, runTime, dict, typeName),
+    sphFunctionObject(name, runTime, dict, "laplacePressure"),
     pFar_(dict.getOrDefault<scalar>("pFar", 0))
 {
-    openHistory
+    writeColumns
     (
-        "laplacePressure",
         "Time pCentre1 R1 sigma1 sigmaEq21_1 pCentre2 R2 sigma2 sigmaEq21_2 "
         "We WeEq21   (sigma: Young-Laplace 2 sigma/R; Eq21: sigma/R)"
     );
@@ -40,7 +39,7 @@ bool Foam::functionObjects::laplacePressure::execute()
     const List<sphCluster>& clusters = ca.clusters();
     const scalarField p(sph.pressure());
 
-    OFstream& os = historyPtr_();
+    OFstream& os = file();
     os  << time_.value();
 
     scalar sigma1 = 0, sigmaEq21_1 = 0;

@@ -42,14 +42,13 @@ Foam::functionObjects::regionVelocity::regionVelocity
     const dictionary& dict
 )
 :
-    sphFunctionObject(name, runTime, dict, typeName),
+    sphFunctionObject(name, runTime, dict, "regionVelocity"),
     contactWidth_(dict.getOrDefault<scalar>("contactWidth", -1)),
     interiorFraction_(dict.getOrDefault<scalar>("interiorFraction", 0.5)),
     edgeFraction_(dict.getOrDefault<scalar>("edgeFraction", 0.8))
 {
-    openHistory
+    writeColumns
     (
-        "regionVelocity",
         "Time contactMean contactMax nContact interiorMean interiorMax "
         "nInterior edgeMean edgeMax nEdge   [m/s]"
     );
@@ -97,7 +96,7 @@ bool Foam::functionObjects::regionVelocity::execute()
         }
     }
 
-    historyPtr_()
+    file()
         << t << tab
         << contact.mean() << tab << contact.max << tab << contact.n << tab
         << interior.mean() << tab << interior.max << tab << interior.n << tab

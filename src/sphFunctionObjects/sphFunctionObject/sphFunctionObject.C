@@ -6,13 +6,12 @@ Foam::functionObjects::sphFunctionObject::sphFunctionObject
     const word& name,
     const Time& runTime,
     const dictionary& dict,
-    const word& typeName
+    const word& fileName
 )
 :
     regionFunctionObject(name, runTime, dict),
-    writeFile(obr_, name, typeName, dict),
-    cloudName_(dict.getOrDefault<word>("cloud", "sphCloud")),
-    historyPtr_()
+    writeFile(obr_, name, fileName, dict),
+    cloudName_(dict.getOrDefault<word>("cloud", "sphCloud"))
 {}
 
 
@@ -39,15 +38,13 @@ Foam::functionObjects::sphFunctionObject::cloud() const
 }
 
 
-void Foam::functionObjects::sphFunctionObject::openHistory
+void Foam::functionObjects::sphFunctionObject::writeColumns
 (
-    const word& fileName,
     const string& columns
 )
 {
-    historyPtr_ = createFile(fileName);
-    historyPtr_().precision(10);
-    historyPtr_() << "# " << columns.c_str() << endl;
+    file().precision(10);
+    file() << "# " << columns.c_str() << endl;
 }
 
 

@@ -7,7 +7,7 @@ Class
 Description
     Base of the function objects that analyse the SPH cloud: finds the
     cloud registered by sphDropletFoam and writes its time history to
-    postProcessing/<name>/<startTime>/<file>.dat.
+    postProcessing/<name>/<startTime>/<fileName>.dat (OpenFOAM's writeFile).
 
     \verbatim
         cloud       sphCloud;   // optional, the default
@@ -37,14 +37,11 @@ protected:
     //- Name of the cloud
     word cloudName_;
 
-    //- History file
-    autoPtr<OFstream> historyPtr_;
-
     //- The registered cloud
     const sphCloudObject& cloud() const;
 
-    //- Open the history file <fileName>.dat with a header line
-    void openHistory(const word& fileName, const string& columns);
+    //- Write the header line of the history file
+    void writeColumns(const string& columns);
 
     //- postProcessing/<name>/<startTime>
     fileName outputDir() const;
@@ -57,7 +54,7 @@ public:
         const word& name,
         const Time& runTime,
         const dictionary& dict,
-        const word& typeName
+        const word& fileName
     );
 
     virtual ~sphFunctionObject() = default;
