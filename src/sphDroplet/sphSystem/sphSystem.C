@@ -431,34 +431,48 @@ void Foam::sphSystem::restart(const label stepIndex)
 }
 
 
+void Foam::sphSystem::kick(const scalar halfDt)
+{
+    const bool continuity = (treatment_ == densityTreatment::continuity);
+    const label n = cloud_.size();
+    vector* __restrict__ U = cloud_.U.data();
+    scalar* __restrict__ rho = cloud_.rho.data();
+    scalar* __restrict__ e = cloud_.e.data();
+    const vector* __restrict__ dUdt = cloud_.dUdt.cdata();
+    const scalar* __restrict__ drhodt = cloud_.drhodt.cdata();
+    const scalar* __restrict__ dedt = cloud_.dedt.cdata();
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        U[i] += halfDt*dUdt[i];
+        e[i] += halfDt*dedt[i];
+        if (continuity)
+        {
+            rho[i] += halfDt*drhodt[i];
+        }
+    }
+}
+
+
 void Foam::sphSystem::evolve(const scalar dt)
 {
     const scalar halfDt = 0.5*dt;
     const bool continuity = (treatment_ == densityTreatment::continuity);
     nPairs_ = 0;
 
-    // Kick: half step with the rates of the last evaluation, and drift
-    // with the XSPH-corrected velocity
-    const label n0 = cloud_.size();
+    // Kick: half step with the rates of the last evaluation; drift with
+    // the XSPH-corrected velocity
+    kick(halfDt);
     {
+        const label n0 = cloud_.size();
         vector* __restrict__ x = cloud_.x.data();
-        vector* __restrict__ U = cloud_.U.data();
-        scalar* __restrict__ rho = cloud_.rho.data();
-        scalar* __restrict__ e = cloud_.e.data();
-        const vector* __restrict__ dUdt = cloud_.dUdt.cdata();
+        const vector* __restrict__ U = cloud_.U.cdata();
         const vector* __restrict__ dxX = cloud_.dxXSPH.cdata();
-        const scalar* __restrict__ drhodt = cloud_.drhodt.cdata();
-        const scalar* __restrict__ dedt = cloud_.dedt.cdata();
 
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n0; ++i)
         {
-            U[i] += halfDt*dUdt[i];
-            e[i] += halfDt*dedt[i];
-            if (continuity)
-            {
-                rho[i] += halfDt*drhodt[i];
-            }
             x[i] += dt*(U[i] + dxX[i]);
         }
     }
@@ -490,21 +504,10 @@ void Foam::sphSystem::evolve(const scalar dt)
     computeRates(Upred, rhoPred, ePred);
 
     // Kick: second half step with the new rates
+    kick(halfDt);
+    if (!continuity)
     {
-        vector* __restrict__ U = cloud_.U.data();
-        scalar* __restrict__ rho = cloud_.rho.data();
-        scalar* __restrict__ e = cloud_.e.data();
-        const vector* __restrict__ dUdt = cloud_.dUdt.cdata();
-        const scalar* __restrict__ drhodt = cloud_.drhodt.cdata();
-        const scalar* __restrict__ dedt = cloud_.dedt.cdata();
-
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            U[i] += halfDt*dUdt[i];
-            e[i] += halfDt*dedt[i];
-            rho[i] = continuity ? rho[i] + halfDt*drhodt[i] : rhoPred[i];
-        }
+        cloud_.rho = rhoPred;
     }
 
     ++stepIndex_;

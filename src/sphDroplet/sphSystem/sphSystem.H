@@ -127,6 +127,9 @@ private:
         template<bool Continuity, bool Viscous, bool XSPH>
         void forceLoop(const vectorField& Upred, const scalarField& rhoPred);
 
+        //- Advance U, e and (continuity) rho by halfDt with the current rates
+        void kick(const scalar halfDt);
+
         //- Remove the particles outside the domain; return how many
         label removeOutside();
 
