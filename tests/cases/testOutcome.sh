@@ -1,8 +1,8 @@
 #!/bin/bash
 # The collision-analysis function objects on a reduced flocculation case
-# (250 particles per drop, 0.5 ms): the outcome summary has every entry and
-# foamDictionary reads it, the regime is flocculation (the paper's outcome
-# at We 0.18: attached, no penetration), and the histories are written.
+# (250 particles per drop, the first 0.5 ms): the outcome summary has every
+# entry and foamDictionary reads it, the drops are one attached body without
+# penetration (flocculation) at that time, and the histories are written.
 . "$(dirname "$0")/common.sh"
 
 tutorial="$testsDir/../tutorials/sphDropletFoam/flocculation"

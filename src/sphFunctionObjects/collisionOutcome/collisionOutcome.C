@@ -32,6 +32,7 @@ Foam::functionObjects::collisionOutcome::collisionOutcome
     counts_(),
     mixing0_(0),
     mixing1_(0),
+    massFraction_(1),
     lastTime_(runTime.value())
 {
     writeColumns
@@ -53,8 +54,12 @@ bool Foam::functionObjects::collisionOutcome::execute()
     const scalar t = time_.value();
     lastTime_ = t;
 
+    massFraction_ = sum(c.mass)/max(sum(par.dropMass), VSMALL);
     if (clusters.empty())
     {
+        // Every particle has left the mesh: nothing left to classify
+        regime_ = "none";
+        counts_ = collisionRegime::counts();
         return true;
     }
 
@@ -201,6 +206,8 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
         << "nDrops              " << counts_.nDrops << ";" << nl
         << "nSatellites         " << counts_.nSatellites << ";" << nl
         << "nStrays             " << counts_.nStrays << ";" << nl
+        << "massInMesh          " << massFraction_ << ";"
+        << "   // of the initial mass; the rest left the mesh" << nl
         << "mixingIndex         " << 0.5*(mixing0_ + mixing1_) << ";" << nl
         << "mixingIndexDrops    (" << mixing0_ << " " << mixing1_ << ");"
         << nl

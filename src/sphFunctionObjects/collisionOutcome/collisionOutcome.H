@@ -83,6 +83,7 @@ class collisionOutcome
         word regime_;
         collisionRegime::counts counts_;
         scalar mixing0_, mixing1_;
+        scalar massFraction_;
         scalar lastTime_;
 
     //- Write the summary dictionary
