@@ -1,15 +1,18 @@
 #!/bin/bash
-# The collision-analysis function objects on a reduced flocculation case
-# (250 particles per drop, the first 0.5 ms): the outcome summary has every
-# entry and foamDictionary reads it, the drops are one attached body without
-# penetration (flocculation) at that time, and the histories are written.
+# The collision-analysis function objects on the reduced headOnCoalescence
+# case (250 particles per drop, the paper's EOS, to 10 us):
+#  - the outcome summary has every entry and foamDictionary reads it;
+#  - mirror symmetry: two equal drops on mirror-image lattices, head-on,
+#    keep every particle on its own side of the contact plane (mixing index
+#    exactly 0), so they form one attached body (flocculation);
+#  - the Laplace pressure at the centre is positive and gives sigma and We;
+#  - the histories are written and the doublet is twice as long as wide.
 . "$(dirname "$0")/common.sh"
 
-tutorial="$testsDir/../tutorials/sphDropletFoam/flocculation"
-dir=$(newCase outcomeFlocculation "$tutorial") || exit 1
+tutorial="$testsDir/../tutorials/sphDropletFoam/headOnCoalescence"
+dir=$(newCase outcomeHeadOn "$tutorial") || exit 1
 foamDictionary "$dir/constant/dropletProperties" -entry particlesPerDrop -set 250 > /dev/null
-foamDictionary "$dir/system/controlDict" -entry endTime -set 5e-04 > /dev/null
-foamDictionary "$dir/system/controlDict" -entry writeInterval -set 2.5e-04 > /dev/null
+foamDictionary "$dir/system/controlDict" -entry writeInterval -set 5e-06 > /dev/null
 for fo in collisionOutcome laplacePressure dropShape regionVelocity
 do
     foamDictionary "$dir/system/controlDict" -entry functions/$fo/executeInterval -set 50 > /dev/null
@@ -24,24 +27,32 @@ do
     v=$(foamDictionary "$o" -entry $e -value 2>/dev/null) || fail "entry $e unreadable"
     echo "  $e = $v"
 done
-[ "$(foamDictionary "$o" -entry regime -value)" = flocculation ] || fail "regime"
-[ "$(foamDictionary "$o" -entry nDrops -value)" = 1 ] || fail "nDrops"
-[ "$(foamDictionary "$o" -entry impactParameter -value)" = 0 ] || fail "B"
-[ "$(foamDictionary "$o" -entry sizeRatio -value)" = 1 ] || fail "size ratio"
+value() { foamDictionary "$o" -entry "$1" -value; }
+[ "$(value regime)" = flocculation ] || fail "regime"
+[ "$(value nDrops)" = 1 ] || fail "nDrops"
+[ "$(value nSatellites)" = 0 ] || fail "nSatellites"
+[ "$(value mixingIndex)" = 0 ] || fail "mirror symmetry broken: mixing $(value mixingIndex)"
+[ "$(value impactParameter)" = 0 ] || fail "B"
+[ "$(value sizeRatio)" = 1 ] || fail "size ratio"
+[ "$(value relativeVelocity)" = 2 ] || fail "relative velocity"
 
-for f in collisionOutcome/0/outcome.dat laplacePressure/0/laplacePressure.dat \
-    dropShape/0/shape.dat regionVelocity/0/regionVelocity.dat
-do
-    n=$(grep -vc '^#' "$dir/postProcessing/$f")
-    [ "$n" -ge 10 ] || fail "$f has $n rows"
-done
-
-# The drops stay one doublet, twice as long as wide (a > 1.6 c)
-$PYTHON - "$dir/postProcessing/dropShape/0/shape.dat" <<'PYEOF' || fail "shape"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-a, c = s[-1, 1], s[-1, 3]
-print("  final semi-axes a = %.3g m, c = %.3g m, mass fraction %.3f" % (a, c, s[-1, 7]))
-assert a > 1.6*c and abs(s[-1, 7] - 1) < 1e-12
+$PYTHON - "$o" "$dir/postProcessing" <<'PYEOF' || fail "Laplace pressure or shape"
+import re, sys, numpy as np
+text = open(sys.argv[1]).read()
+get = lambda k: float(re.search(r"^%s\s+(\S+);" % k, text, re.M).group(1))
+pc, R, sigma, sigmaP, We, WeP = (get(k) for k in
+    ("pCentre", "dropRadius", "sigmaLaplace", "sigmaPaper", "weberNumber",
+     "weberNumberPaper"))
+print("  pCentre %.4g Pa, R %.4g m, sigma %.4g (eq. 21: %.4g) N/m, We %.4g (eq. 21: %.4g)"
+      % (pc, R, sigma, sigmaP, We, WeP))
+assert pc > 0 and abs(sigma - pc*R/2) < 1e-6*sigma and abs(sigmaP - 2*sigma) < 1e-6*sigmaP
+assert abs(We - 1000*2**2*30e-6/sigma) < 1e-5*We and abs(WeP - We/2) < 1e-5*We
+for f in ["collisionOutcome/0/outcome.dat", "laplacePressure/0/laplacePressure.dat",
+          "dropShape/0/shape.dat", "regionVelocity/0/regionVelocity.dat"]:
+    n = sum(1 for l in open(sys.argv[2] + "/" + f) if not l.startswith("#"))
+    assert n >= 10, "%s has %d rows" % (f, n)
+s = np.loadtxt(sys.argv[2] + "/dropShape/0/shape.dat")
+print("  final semi-axes a = %.3g m, c = %.3g m" % (s[-1, 1], s[-1, 3]))
+assert s[-1, 1] > 1.6*s[-1, 3] and abs(s[-1, 7] - 1) < 1e-12
 PYEOF
-pass "collision analysis: flocculation, summary and histories"
+pass "collision analysis: summary, symmetry, Laplace pressure and histories"
