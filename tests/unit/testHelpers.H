@@ -36,21 +36,7 @@ inline dictionary dictFromString(const std::string& text)
 //- Cubic lattice of n^3 particles of spacing dx, density rho0
 inline sphParticles lattice(const label n, const scalar dx, const scalar rho0)
 {
-    sphParticles cloud;
-    cloud.setSize(n*n*n);
-    label k = 0;
-    for (label i = 0; i < n; ++i)
-    for (label j = 0; j < n; ++j)
-    for (label l = 0; l < n; ++l)
-    {
-        cloud.x[k] = vector(i*dx, j*dx, l*dx);
-        cloud.rho[k] = rho0;
-        cloud.mass[k] = rho0*pow3(dx);
-        cloud.dropId[k] = 0;
-        cloud.origId[k] = k;
-        ++k;
-    }
-    return cloud;
+    return sphParticles::cube(n, dx, rho0);
 }
 
 //- Particles at random positions in a cube of side L

@@ -26,6 +26,31 @@ void reorderList(ListType& list, const Foam::labelList& newToOld)
     OP(dUdt); OP(drhodt); OP(dedt); OP(dxXSPH); OP(p); OP(c); OP(n);
 
 
+Foam::sphParticles Foam::sphParticles::cube
+(
+    const label nSide,
+    const scalar dx,
+    const scalar rho0
+)
+{
+    sphParticles cloud;
+    cloud.setSize(nSide*nSide*nSide);
+    label k = 0;
+    for (label i = 0; i < nSide; ++i)
+    for (label j = 0; j < nSide; ++j)
+    for (label l = 0; l < nSide; ++l)
+    {
+        cloud.x[k] = dx*vector(i, j, l);
+        cloud.rho[k] = rho0;
+        cloud.mass[k] = rho0*pow3(dx);
+        cloud.dropId[k] = 0;
+        cloud.origId[k] = k;
+        ++k;
+    }
+    return cloud;
+}
+
+
 void Foam::sphParticles::setSize(const label n)
 {
     x.setSize(n, Zero); U.setSize(n, Zero); rho.setSize(n, Zero);

@@ -87,6 +87,15 @@ public:
             return x.size();
         }
 
+        //- A cube of nSide^3 particles at rest on a cubic lattice of
+        //  spacing dx from the origin, density rho0, mass rho0 dx^3
+        static sphParticles cube
+        (
+            const label nSide,
+            const scalar dx,
+            const scalar rho0
+        );
+
         //- Resize every array
         void setSize(const label n);
 

@@ -69,21 +69,11 @@ double residentBytes()
 //  density and the pressure vary as in a flow
 sphParticles cube(const label nSide)
 {
-    sphParticles cloud;
-    cloud.setSize(nSide*nSide*nSide);
+    sphParticles cloud(sphParticles::cube(nSide, dx, rho0));
     Random rnd(1234);
-    label k = 0;
-    for (label i = 0; i < nSide; ++i)
-    for (label j = 0; j < nSide; ++j)
-    for (label l = 0; l < nSide; ++l)
+    forAll(cloud.U, k)
     {
-        cloud.x[k] = dx*vector(i, j, l);
         cloud.U[k] = 0.5*(rnd.sample01<vector>() - vector::uniform(0.5));
-        cloud.rho[k] = rho0;
-        cloud.mass[k] = rho0*pow3(dx);
-        cloud.dropId[k] = 0;
-        cloud.origId[k] = k;
-        ++k;
     }
     return cloud;
 }
