@@ -9,7 +9,7 @@ Description
         R = (3/(4 pi) sum_j V_j)^(1/3)
 
     Young-Laplace in 3D: p_centre - p_far = 2 sigma/R; the paper's eq. (21)
-    writes sigma/R, which halves sigma and doubles We. In vacuum p_far = 0.
+    writes sigma/R, which doubles sigma and halves We. In vacuum p_far = 0.
 
 \*---------------------------------------------------------------------------*/
 

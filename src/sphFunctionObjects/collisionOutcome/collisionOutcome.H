@@ -25,7 +25,7 @@ Description
     sigmaLaplace is measured as in the paper, from the pressure at the
     centre of the largest drop, with Young-Laplace in 3D (Delta p = 2
     sigma/R); weberNumber uses it, weberNumberPaper uses the paper's eq. (21)
-    (Delta p = sigma/R), which doubles We. Since sigma comes from the cloud
+    (Delta p = sigma/R), which halves We. Since sigma comes from the cloud
     itself, it is the time average of the centre pressure over the last half
     of the executions that found one body. reynoldsNumber uses the
     viscosity equivalent to the artificial viscosity, mu = rho0 alpha c0 h/10.
