@@ -3,6 +3,7 @@
 #include "equationOfState.H"
 #include "densityReinitialisation.H"
 #include "sphSystem.H"
+#include "surfaceTension.H"
 #include "testHelpers.H"
 #include <gtest/gtest.h>
 
@@ -119,4 +120,39 @@ TEST(modelSelection, missingAndMisspeltEntriesAreNamed)
         );
     });
     EXPECT_NE(msg.find("rho0"), std::string::npos) << msg;
+}
+
+
+TEST(modelSelection, surfaceTensionModels)
+{
+    // Absent: none, sigma 0
+    autoPtr<surfaceTension> st(surfaceTension::New(dictionary()));
+    EXPECT_EQ(st->sigma(), 0);
+    EXPECT_EQ(st->type(), "none");
+
+    st = surfaceTension::New
+    (
+        sphTest::dictFromString("surfaceTension { model csf; sigma 0.0728; }")
+    );
+    EXPECT_EQ(st->type(), "csf");
+    EXPECT_EQ(st->sigma(), 0.0728);
+
+    std::string msg = ioErrorOf([]
+    {
+        surfaceTension::New
+        (
+            sphTest::dictFromString("surfaceTension { model magic; sigma 1; }")
+        );
+    });
+    EXPECT_NE(msg.find("magic"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("csf"), std::string::npos) << msg;
+
+    msg = ioErrorOf([]
+    {
+        surfaceTension::New
+        (
+            sphTest::dictFromString("surfaceTension { model csf; sigma -1; }")
+        );
+    });
+    EXPECT_NE(msg.find("sigma"), std::string::npos) << msg;
 }

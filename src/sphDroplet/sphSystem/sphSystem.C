@@ -1,6 +1,7 @@
 #include "sphSystem.H"
 #include "sphDictionaryCheck.H"
 #include "Switch.H"
+#include "mathematicalConstants.H"
 
 #include <vector>
 
@@ -32,10 +33,12 @@ Foam::sphSystem::sphSystem
             sphDict.subDict("densityReinitialisation")
         )
     ),
+    surfaceTension_(surfaceTension::New(sphDict)),
     treatment_(densityTreatmentNames.get("densityTreatment", sphDict)),
     xsphEpsilon_(0),
     alpha_(0),
     beta_(0),
+    mu_(0),
     internalEnergy_(sphDict.get<bool>("internalEnergy")),
     neighbours_(kernel_->rSupport()),
     domain_(domain),
@@ -51,9 +54,30 @@ Foam::sphSystem::sphSystem
         {
             "kernel", "hByDx", "densityTreatment", "densityReinitialisation",
             "XSPH", "artificialViscosity", "internalEnergy",
-            "equationOfState", "logInterval"
+            "equationOfState", "logInterval", "surfaceTension", "viscosity"
         }
     );
+
+    if (const dictionary* viscDict = sphDict.findDict("viscosity"))
+    {
+        sphTools::checkKeywords(*viscDict, {"model", "mu"});
+        const word model(viscDict->get<word>("model"));
+        if (model == "morris")
+        {
+            mu_ = sphTools::getPositive(*viscDict, "mu");
+        }
+        else if (model != "none")
+        {
+            FatalIOErrorInFunction(*viscDict)
+                << "Unknown viscosity model " << model << " in entry 'model' of "
+                << viscDict->name() << nl << nl
+                << "Valid viscosity models :" << nl
+                << "2(none morris)" << nl
+                << exit(FatalIOError);
+        }
+        Info<< "Laminar viscosity: " << model << ", mu = " << mu_ << " Pa s"
+            << endl;
+    }
 
     const dictionary& xsphDict = sphDict.subDict("XSPH");
     sphTools::checkKeywords(xsphDict, {"epsilon"});
@@ -179,8 +203,15 @@ void Foam::sphSystem::computeRates
         }
     }
 
-    // Pair visits: the force loop, and the density loop of numberDensity
-    nPairs_ += (continuity ? 1 : 2)*lastLoopPairs_;
+    surfaceTension_->addAcceleration
+    (
+        cloud_, rhoPred, neighbours_, kernel, cloud_.dUdt
+    );
+
+    // Pair visits: the force loop, the density loop of numberDensity and
+    // the surface-tension loops
+    nPairs_ +=
+        ((continuity ? 1 : 2) + surfaceTension_->nLoops())*lastLoopPairs_;
 
     if (!internalEnergy_)
     {
@@ -255,7 +286,7 @@ void Foam::sphSystem::forceLoop
         const pairData& di;
         const sphKernel& kernel;
         const pairData* __restrict__ pdp;
-        scalar h, eta2, halfEps, alpha, beta;
+        scalar h, eta2, halfEps, alpha, beta, twoMu;
         scalar ax, ay, az;
         scalar de, drho, nsum;
         scalar xx, xy, xz;
@@ -266,11 +297,13 @@ void Foam::sphSystem::forceLoop
             const pairData& di,
             const sphKernel& kernel,
             const pairData* __restrict__ pdp,
-            scalar h, scalar eta2, scalar halfEps, scalar alpha, scalar beta
+            scalar h, scalar eta2, scalar halfEps, scalar alpha, scalar beta,
+            scalar twoMu
         )
         :
             di(di), kernel(kernel), pdp(pdp),
             h(h), eta2(eta2), halfEps(halfEps), alpha(alpha), beta(beta),
+            twoMu(twoMu),
             ax(0), ay(0), az(0), de(0), drho(0), nsum(0),
             xx(0), xy(0), xz(0), count(0)
         {}
@@ -307,6 +340,17 @@ void Foam::sphSystem::forceLoop
             az -= coef*rij.z();
             de += 0.5*coef*vr;
 
+            // Morris et al. (1997) laminar viscosity and its heat
+            if (twoMu > 0)
+            {
+                const scalar cv =
+                    dj.m*twoMu/(di.rho*dj.rho)*F*r2/(r2 + eta2);
+                ax += cv*vx;
+                ay += cv*vy;
+                az += cv*vz;
+                de -= 0.5*cv*(vx*vx + vy*vy + vz*vz);
+            }
+
             if (Continuity)
             {
                 drho += dj.mByRho*F*vr;
@@ -327,7 +371,7 @@ void Foam::sphSystem::forceLoop
     {
         const pairData* __restrict__ pdp;
         const sphKernel& kernel;
-        scalar h, eta2, halfEps, alpha, beta, W0;
+        scalar h, eta2, halfEps, alpha, beta, twoMu, W0;
         vectorField& dUdt;
         scalarField& drhodt;
         scalarField& dedt;
@@ -339,7 +383,7 @@ void Foam::sphSystem::forceLoop
         {
             return accumulator
             (
-                pdp[i], kernel, pdp, h, eta2, halfEps, alpha, beta
+                pdp[i], kernel, pdp, h, eta2, halfEps, alpha, beta, twoMu
             );
         }
 
@@ -367,7 +411,7 @@ void Foam::sphSystem::forceLoop
         kernel.rSupport2(),
         gatherRates
         {
-            pdp, kernel, h, eta2, halfEps, alpha, beta, W0,
+            pdp, kernel, h, eta2, halfEps, alpha, beta, 2*mu_, W0,
             dUdt, drhodt, dedt, dxXSPH, nd, nNeigh
         }
     );
@@ -541,6 +585,22 @@ Foam::scalar Foam::sphSystem::stableDeltaT(const scalar maxCo) const
     if (aMax2 > 0)
     {
         dt = min(dt, 0.25*sqrt(h/sqrt(aMax2)));
+    }
+
+    // Capillary and viscous limits
+    const scalar rho0 = eos_->rho0();
+    const scalar sigma = surfaceTension_->sigma();
+    if (sigma > 0)
+    {
+        dt = min
+        (
+            dt,
+            0.25*sqrt(rho0*pow3(h)/(2*constant::mathematical::pi*sigma))
+        );
+    }
+    if (mu_ > 0)
+    {
+        dt = min(dt, 0.125*sqr(h)*rho0/mu_);
     }
     return dt;
 }

@@ -35,8 +35,18 @@ Description
     last evaluation are part of the state, so a restart reads them and the
     next first kick is the same as in an uninterrupted run.
 
+    Optional physical models: surface tension (surfaceTension sub-dictionary,
+    Foam::surfaceTension) and the laminar viscosity of Morris et al. (1997),
+
+        du_i/dt += sum_j m_j (mu_i + mu_j)/(rho_i rho_j)
+                   (r_ij . grad_i W_ij)/(r_ij^2 + 0.01 h^2) (u_i - u_j)
+
+    with its heat in e, from viscosity { model morris; mu <Pa s>; }.
+
     Time step: dt = min(maxCo h/max(c_i(1 + 0.6 alpha) + |u_i|),
-                        0.25 sqrt(h/max|a_i|)).
+                        0.25 sqrt(h/max|a_i|),
+                        0.25 sqrt(rho0 h^3/(2 pi sigma)),
+                        0.125 h^2/nu).
 
 \*---------------------------------------------------------------------------*/
 
@@ -47,6 +57,7 @@ Description
 #include "sphKernel.H"
 #include "equationOfState.H"
 #include "densityReinitialisation.H"
+#include "surfaceTension.H"
 #include "cellLinkedList.H"
 #include "boundBox.H"
 #include "Enum.H"
@@ -79,12 +90,17 @@ private:
         autoPtr<sphKernel> kernel_;
         autoPtr<equationOfState> eos_;
         autoPtr<densityReinitialisation> reinit_;
+        autoPtr<surfaceTension> surfaceTension_;
 
         //- Options
         densityTreatment treatment_;
         scalar xsphEpsilon_;
         scalar alpha_;
         scalar beta_;
+
+        //- Laminar (Morris et al. 1997) dynamic viscosity [Pa s], 0: none
+        scalar mu_;
+
         bool internalEnergy_;
 
         //- Neighbour search
@@ -238,6 +254,18 @@ public:
         scalar artificialNu() const
         {
             return alpha_*eos_->c0()*kernel_->h()/10;
+        }
+
+        //- Laminar dynamic viscosity [Pa s] (0 without)
+        scalar mu() const
+        {
+            return mu_;
+        }
+
+        //- The surface-tension model
+        const surfaceTension& surfaceTensionModel() const
+        {
+            return *surfaceTension_;
         }
 };
 

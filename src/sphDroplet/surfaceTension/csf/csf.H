@@ -1,0 +1,79 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::surfaceTensions::csf
+
+Description
+    Continuum surface force for a free surface (Brackbill et al. 1992, in
+    the SPH form of Morris 2000), with the liquid's colour c = 1 and the
+    vacuum's c = 0:
+
+        n_i   = - sum_j V_j grad_i W_ij             (outward; |n| ~ delta)
+        kappa = div(n/|n|), renormalised by the kernel sum of the neighbours
+                with a valid normal (|n| > threshold/h), Morris (2000)
+        a_i   = - f sigma kappa_i n_i / rho_i
+
+    Across the particles of a free surface the colour falls from 1 to about
+    1/2 only (the vacuum half of the smoothed interface holds no particles),
+    so n integrates to 1/2; f = 2 (freeSurfaceFactor) restores the Laplace
+    jump sigma kappa. Measured on staticDrop (validation). It is not a pair force: momentum is conserved to the accuracy
+    of the normals, not to round-off.
+
+    \verbatim
+        surfaceTension
+        {
+            model       csf;
+            sigma       0.0728;     // [N/m]
+            threshold   0.1;        // optional: |n| h below which a particle
+                                    // is interior
+            freeSurfaceFactor 2;    // optional
+        }
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef surfaceTensions_csf_H
+#define surfaceTensions_csf_H
+
+#include "surfaceTension.H"
+
+namespace Foam
+{
+namespace surfaceTensions
+{
+
+class csf
+:
+    public surfaceTension
+{
+    scalar threshold_;
+
+    //- The colour of a free surface falls from 1 to about 1/2 across the
+    //  particles (the vacuum half of the smoothed interface holds none), so
+    //  |n| integrates to 1/2 across them: the force is scaled by 2
+    scalar freeSurfaceFactor_;
+
+public:
+
+    TypeName("csf");
+
+    explicit csf(const dictionary& dict);
+
+    virtual label nLoops() const
+    {
+        return 2;
+    }
+
+    virtual void addAcceleration
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel,
+        vectorField& dUdt
+    ) const;
+};
+
+} // End namespace surfaceTensions
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,57 @@
+#include "surfaceTension.H"
+#include "sphDictionaryCheck.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(surfaceTension, 0);
+    defineRunTimeSelectionTable(surfaceTension, dictionary);
+}
+
+
+Foam::surfaceTension::surfaceTension(const dictionary& dict)
+:
+    sigma_(dict.getOrDefault<scalar>("sigma", 0))
+{
+    if (sigma_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'sigma' in " << dict.name()
+            << " must be >= 0, but is " << sigma_ << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::autoPtr<Foam::surfaceTension> Foam::surfaceTension::New
+(
+    const dictionary& sphDict
+)
+{
+    const dictionary* dictPtr = sphDict.findDict("surfaceTension");
+    const dictionary noneDict;
+    const dictionary& dict = dictPtr ? *dictPtr : noneDict;
+    const word modelType(dictPtr ? dict.get<word>("model") : word("none"));
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            dict,
+            "surfaceTension",
+            modelType,
+            *dictionaryConstructorTablePtr_
+        ) << "in entry 'model' of " << dict.name() << nl
+          << exit(FatalIOError);
+    }
+
+    autoPtr<surfaceTension> modelPtr(cstrIter()(dict));
+    Info<< "Surface tension: " << modelType;
+    if (modelPtr->sigma() > 0)
+    {
+        Info<< ", sigma = " << modelPtr->sigma() << " N/m";
+    }
+    Info<< endl;
+    return modelPtr;
+}
