@@ -81,7 +81,6 @@ bool Foam::functionObjects::collisionOutcome::execute()
     }
     mixing0_ = n0 ? scalar(cross0)/n0 : 0;
     mixing1_ = n1 ? scalar(cross1)/n1 : 0;
-    const scalar mixing = 0.5*(mixing0_ + mixing1_);
 
     bool touching = false;
     for (const sphCluster& cl : clusters)
