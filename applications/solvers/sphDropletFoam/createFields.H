@@ -62,35 +62,23 @@ const word cloudName("sphCloud");
 const sphCloudIO cloudIO(runTime, cloudName);
 const bool restarting = cloudIO.found();
 
-// The equation of state gives rho0 for the initial particles
-const scalar rho0 =
-    equationOfState::New(sphProperties.subDict("equationOfState"))->rho0();
-
-sphParticles initialCloud;
-label restartStep = 0;
-scalar restartDeltaT = runTime.deltaTValue();
-scalar restartTime = runTime.value();
-if (restarting)
-{
-    Info<< "Reading cloud " << cloudName << " at time "
-        << runTime.timeName() << nl << endl;
-    cloudIO.read(initialCloud, restartStep, restartDeltaT, restartTime);
-}
-else
-{
-    initialCloud = drops.particles(dropletProperties, mesh, rho0);
-}
-
+// The SPH system first: its equation of state gives rho0 for the particles
 sphSystem sph
 (
     sphProperties,
-    std::move(initialCloud),
+    sphParticles(),
     drops.dx(),
     mesh.bounds()
 );
 
 if (restarting)
 {
+    Info<< "Reading cloud " << cloudName << " at time "
+        << runTime.timeName() << nl << endl;
+    label restartStep = 0;
+    scalar restartDeltaT = runTime.deltaTValue();
+    scalar restartTime = runTime.value();
+    cloudIO.read(sph.cloud(), restartStep, restartDeltaT, restartTime);
     sph.restart(restartStep);
 
     // The exact time and step of the interrupted run, not their rounded
@@ -102,6 +90,7 @@ if (restarting)
 }
 else
 {
+    sph.cloud() = drops.particles(dropletProperties, mesh, sph.eos().rho0());
     sph.start();
 }
 

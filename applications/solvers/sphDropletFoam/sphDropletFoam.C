@@ -97,21 +97,25 @@ int main(int argc, char *argv[])
         if (writing)
         {
             // Particles in the bounding box but in no cell have left the mesh
-            labelList cells(sph.cloud().size());
+            auto findCells = [&]()
+            {
+                labelList cells(sph.cloud().size());
+                forAll(cells, i)
+                {
+                    cells[i] = mesh.findCell(sph.cloud().x[i]);
+                }
+                return cells;
+            };
+            labelList cells(findCells());
             boolList inMesh(cells.size());
             forAll(cells, i)
             {
-                cells[i] = mesh.findCell(sph.cloud().x[i]);
                 inMesh[i] = (cells[i] >= 0);
             }
             if (sph.removeParticles(inMesh, "that left the mesh"))
             {
                 // Removal reorders the cloud
-                cells.setSize(sph.cloud().size());
-                forAll(cells, i)
-                {
-                    cells[i] = mesh.findCell(sph.cloud().x[i]);
-                }
+                cells = findCells();
             }
 
             const scalarField p(sph.pressure());

@@ -10,8 +10,7 @@ Foam::cellLinkedList::cellLinkedList(const scalar rSupport, const label reach)
     nx_(1),
     ny_(1),
     nz_(1),
-    cellStart_(2, Zero),
-    cellOf_()
+    cellStart_(2, Zero)
 {
     if (!(cellSize_ > 0) || reach_ < 1 || (2*reach_ + 1)*(2*reach_ + 1) > maxRanges_)
     {
@@ -31,7 +30,6 @@ void Foam::cellLinkedList::build(const vectorField& x, labelList& newToOld)
     {
         nx_ = ny_ = nz_ = 1;
         cellStart_ = labelList(2, Zero);
-        cellOf_.clear();
         newToOld.clear();
         return;
     }
@@ -82,11 +80,9 @@ void Foam::cellLinkedList::build(const vectorField& x, labelList& newToOld)
 
     labelList fill(SubList<label>(cellStart_, nc));
     newToOld.setSize(nParticles);
-    cellOf_.setSize(nParticles);
     forAll(cellOfOld, i)
     {
         const label k = fill[cellOfOld[i]]++;
         newToOld[k] = i;
-        cellOf_[k] = cellOfOld[i];
     }
 }

@@ -50,9 +50,6 @@ class cellLinkedList
         //- Start of each cell's range in the sorted cloud (size nCells+1)
         labelList cellStart_;
 
-        //- Cell of each particle, in sorted order
-        labelList cellOf_;
-
         //- Largest number of (dy, dz) rows searched
         static const label maxRanges_ = 49;
 

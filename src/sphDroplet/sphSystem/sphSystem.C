@@ -433,6 +433,19 @@ Foam::label Foam::sphSystem::removeOutside()
 }
 
 
+void Foam::sphSystem::computeCurrentRates()
+{
+    scalarField rho(cloud_.rho);
+    const vectorField U(cloud_.U);
+    const scalarField e(cloud_.e);
+    computeRates(U, rho, e);
+    if (treatment_ == densityTreatment::numberDensity)
+    {
+        cloud_.rho = rho;
+    }
+}
+
+
 void Foam::sphSystem::reinitialiseDensity()
 {
     scalarField rhoNew;
@@ -441,10 +454,7 @@ void Foam::sphSystem::reinitialiseDensity()
     cloud_.rho = rhoNew;
 
     // Rates consistent with the new density
-    scalarField rhoPred(cloud_.rho);
-    const vectorField U(cloud_.U);
-    const scalarField e(cloud_.e);
-    computeRates(U, rhoPred, e);
+    computeCurrentRates();
 }
 
 
@@ -454,17 +464,11 @@ void Foam::sphSystem::start()
 {
     stepIndex_ = 0;
     nPairs_ = 0;
-    removeOutside();
-    updateNeighbours();
-
-    scalarField rhoPred(cloud_.rho);
-    const vectorField U(cloud_.U);
-    const scalarField e(cloud_.e);
-    computeRates(U, rhoPred, e);
-    if (treatment_ == densityTreatment::numberDensity)
+    if (!removeOutside())
     {
-        cloud_.rho = rhoPred;
+        updateNeighbours();
     }
+    computeCurrentRates();
 }
 
 
@@ -521,8 +525,11 @@ void Foam::sphSystem::evolve(const scalar dt)
         }
     }
 
-    removeOutside();
-    updateNeighbours();
+    // A removal rebuilds the neighbour list itself
+    if (!removeOutside())
+    {
+        updateNeighbours();
+    }
 
     // Predicted end-of-step state for the new rates
     const label n = cloud_.size();

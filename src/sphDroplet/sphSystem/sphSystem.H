@@ -146,6 +146,10 @@ private:
         //- Advance U, e and (continuity) rho by halfDt with the current rates
         void kick(const scalar halfDt);
 
+        //- Rates of the current state (the number-density form also
+        //  updates rho)
+        void computeCurrentRates();
+
         //- Remove the particles outside the domain; return how many
         label removeOutside();
 
