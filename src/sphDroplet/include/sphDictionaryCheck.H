@@ -12,6 +12,7 @@ Description
 
 #include "dictionary.H"
 #include "wordList.H"
+#include "error.H"
 
 namespace Foam
 {
@@ -32,6 +33,28 @@ scalar getPositiveOrDefault
     const word& key,
     const scalar deflt
 );
+
+//- The constructor of the model named modelName in a run-time selection
+//  table, or FatalIOError naming dict, the entry and the valid models
+template<class Table>
+typename Table::mapped_type lookupModel
+(
+    const Table& table,
+    const dictionary& dict,
+    const word& family,
+    const word& entryName,
+    const word& modelName
+)
+{
+    auto cstrIter = table.cfind(modelName);
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup(dict, family, modelName, table)
+            << "in entry '" << entryName << "' of " << dict.name() << nl
+            << exit(FatalIOError);
+    }
+    return cstrIter();
+}
 
 } // End namespace sphTools
 } // End namespace Foam

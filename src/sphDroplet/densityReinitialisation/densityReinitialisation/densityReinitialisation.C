@@ -29,21 +29,16 @@ Foam::densityReinitialisation::New(const dictionary& dict)
 {
     const word modelType(dict.get<word>("model"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+    auto cstr = sphTools::lookupModel
+    (
+        *dictionaryConstructorTablePtr_,
+        dict,
+        "densityReinitialisation",
+        "model",
+        modelType
+    );
 
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "densityReinitialisation",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << "in entry 'model' of " << dict.name() << nl
-          << exit(FatalIOError);
-    }
-
-    autoPtr<densityReinitialisation> modelPtr(cstrIter()(dict));
+    autoPtr<densityReinitialisation> modelPtr(cstr(dict));
 
     Info<< "Density re-initialisation: " << modelType;
     if (modelPtr->interval() > 0)

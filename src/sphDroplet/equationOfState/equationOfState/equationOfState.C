@@ -21,21 +21,16 @@ Foam::autoPtr<Foam::equationOfState> Foam::equationOfState::New
 {
     const word modelType(dict.get<word>("model"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "equationOfState",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << "in entry 'model' of " << dict.name() << nl
-          << exit(FatalIOError);
-    }
+    auto cstr = sphTools::lookupModel
+    (
+        *dictionaryConstructorTablePtr_,
+        dict,
+        "equationOfState",
+        "model",
+        modelType
+    );
 
     Info<< "Equation of state: " << modelType << endl;
 
-    return autoPtr<equationOfState>(cstrIter()(dict));
+    return autoPtr<equationOfState>(cstr(dict));
 }

@@ -8,21 +8,16 @@ Foam::autoPtr<Foam::sphKernel> Foam::sphKernel::New
     const dictionary& dict
 )
 {
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(kernelType);
+    auto cstr = sphTools::lookupModel
+    (
+        *dictionaryConstructorTablePtr_,
+        dict,
+        "kernel",
+        "kernel",
+        kernelType
+    );
 
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "kernel",
-            kernelType,
-            *dictionaryConstructorTablePtr_
-        ) << "in entry 'kernel' of " << dict.name() << nl
-          << exit(FatalIOError);
-    }
-
-    autoPtr<sphKernel> kernelPtr(cstrIter()(h));
+    autoPtr<sphKernel> kernelPtr(cstr(h));
     kernelPtr->buildTable();
     return kernelPtr;
 }

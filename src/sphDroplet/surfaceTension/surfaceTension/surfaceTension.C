@@ -32,21 +32,16 @@ Foam::autoPtr<Foam::surfaceTension> Foam::surfaceTension::New
     const dictionary& dict = dictPtr ? *dictPtr : noneDict;
     const word modelType(dictPtr ? dict.get<word>("model") : word("none"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+    auto cstr = sphTools::lookupModel
+    (
+        *dictionaryConstructorTablePtr_,
+        dict,
+        "surfaceTension",
+        "model",
+        modelType
+    );
 
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "surfaceTension",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << "in entry 'model' of " << dict.name() << nl
-          << exit(FatalIOError);
-    }
-
-    autoPtr<surfaceTension> modelPtr(cstrIter()(dict));
+    autoPtr<surfaceTension> modelPtr(cstr(dict));
     Info<< "Surface tension: " << modelType;
     if (modelPtr->sigma() > 0)
     {
