@@ -554,7 +554,7 @@ class VofCase:
 # SPH results (ascii lagrangian cloud of sphDropletFoam)
 # ---------------------------------------------------------------------------
 
-_recRe = re.compile(r"\(\s*(\S+)\s+(\S+)\s+(\S+)\s*\)\s+-?\d+")
+_recRe = re.compile(r"\(\s*([^\s()]+)\s+([^\s()]+)\s+([^\s()]+)\s*\)\s+-?\d+")
 
 
 def read_positions(path):
