@@ -31,3 +31,9 @@ foreach(caseTest Conservation Outputs Restart BadInput Removal Threads Outcome S
     add_test(NAME case.${caseTest}
         COMMAND bash ${CASES}/test${caseTest}.sh)
 endforeach()
+
+# interFoam (VOF) companion cases and the SPH-VOF cross-check (issue 5)
+foreach(caseTest CollisionCase VofPipeline)
+    add_test(NAME case.${caseTest}
+        COMMAND bash ${CASES}/test${caseTest}.sh)
+endforeach()

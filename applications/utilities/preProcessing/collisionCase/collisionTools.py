@@ -241,7 +241,7 @@ ALLOWED = {
     "vof", "vof/cellsPerRadius", "vof/wedgeAngle", "vof/maxCo",
     "vof/domain",
     "sph", "sph/particlesPerDrop", "sph/soundSpeedFactor", "sph/soundSpeed",
-    "sph/alpha", "sph/maxCo", "sph/domain",
+    "sph/alpha", "sph/maxCo",
 }
 
 
