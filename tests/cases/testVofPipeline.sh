@@ -1,6 +1,6 @@
 #!/bin/bash
 # A coarse interFoam run of the headOnCollision tutorial's collision (We 30,
-# 5 degree wedge at 6 cells per radius, to 0.3 ms, a few hundred steps):
+# 5 degree wedge at 10 cells per radius, to 0.4 ms, a few hundred steps):
 #  - the generated case runs through blockMesh, setFields, interFoam and
 #    foamToVTK, and regionSizeDistribution reports its regions;
 #  - setFields made two drops of the right size (liquid volume within 5% of
@@ -16,8 +16,8 @@ root="$runRoot/vofPipeline"
 rm -rf "$root" && mkdir -p "$root"
 d="$root/collisionDict"
 cp "$top/tutorials/interFoam/headOnCollision/collisionDict" "$d"
-foamDictionary "$d" -entry vof/cellsPerRadius -set 6 > /dev/null
-foamDictionary "$d" -entry endTime -set 3e-4 > /dev/null
+foamDictionary "$d" -entry vof/cellsPerRadius -set 10 > /dev/null
+foamDictionary "$d" -entry endTime -set 4e-4 > /dev/null
 foamDictionary "$d" -entry writeInterval -set 1e-4 > /dev/null
 
 "$top/applications/utilities/preProcessing/collisionCase/collisionCase" -vof-only \
@@ -28,7 +28,7 @@ foamDictionary "$d" -entry writeInterval -set 1e-4 > /dev/null
 v="$root/case/vof"
 nSteps=$(grep -c "^Time = " "$v/log.interFoam")
 echo "  interFoam: $nSteps steps, $(grep ExecutionTime "$v/log.interFoam" | tail -1)"
-[ "$nSteps" -ge 100 ] || fail "only $nSteps steps"
+[ "$nSteps" -ge 200 ] || fail "only $nSteps steps"
 grep -q "Determined .* disconnected regions" "$v/log.interFoam" \
     || fail "no regionSizeDistribution output in log.interFoam"
 ls "$v"/VTK/*.vtm > /dev/null 2>&1 || fail "no foamToVTK output"
