@@ -529,11 +529,19 @@ class VofCase:
         res["nSatellites"] = int(np.sum(mult[sat]))
         res["regionVolumes"] = sorted(vol.tolist(), reverse=True)
         if len(idx):
-            c = self.C[idx]
+            # the liquid of the major drops
+            keep = major[comp] if nComp else np.zeros(len(idx), bool)
+            if not keep.any():
+                keep = np.ones(len(idx), bool)
+            c = self.C[idx][keep]
             if coll.headOn:
+                # axisymmetric: the distance to the axis
                 r = np.hypot(c[:, 1], c[:, 2])
             else:
-                r = np.hypot(c[:, 1], c[:, 2])
+                # the axis through the liquid's centroid (z = 0 by symmetry)
+                w = (a*self.V)[idx][keep]
+                yc = float(np.sum(w*c[:, 1])/np.sum(w))
+                r = np.hypot(c[:, 1] - yc, c[:, 2])
             res["axial"] = float(c[:, 0].max() - c[:, 0].min() + self.h)
             res["radial"] = float(2*r.max() + self.h)
         else:
@@ -643,7 +651,10 @@ class SphCase:
         keep = major[comp] if len(x) else np.zeros(0, bool)
         c = x[keep]
         if len(c):
-            r = np.hypot(c[:, 1], c[:, 2])
+            # the axis (parallel to x) through the centroid of the major
+            # drops: particles that left the mesh can shift the rest
+            yc, zc = c[:, 1].mean(), c[:, 2].mean()
+            r = np.hypot(c[:, 1] - yc, c[:, 2] - zc)
             res["axial"] = float(c[:, 0].max() - c[:, 0].min() + self.dx)
             res["radial"] = float(2*r.max() + self.dx)
         else:
