@@ -64,12 +64,16 @@ word regimeOf
     scalar mixing,
     bool merged,
     bool touched,
-    scalar B = 0
+    scalar B = 0,
+    scalar penetration = 0
 )
 {
     return collisionRegime::names
     [
-        classifier.classify(ca.clusters(), dropMass, mixing, merged, touched, B)
+        classifier.classify
+        (
+            ca.clusters(), dropMass, mixing, penetration, merged, touched, B
+        )
     ];
 }
 
@@ -119,7 +123,33 @@ TEST(clusterAnalysis, touchingSpheresAreOneClusterWithoutMixing)
     // The doublet is twice as long as it is wide
     EXPECT_GT(ca.clusters()[0].semiAxes.x(), 1.8*ca.clusters()[0].semiAxes.y());
     const scalar dropMass = 0.5*sum(c.mass);
-    EXPECT_EQ(regimeOf(ca, dropMass, 0, false, true), "flocculation");
+    // Centres 18 dx apart, R1 + R2 = 16 dx
+    const scalar pen = collisionRegime::penetration(c.x, c.mass, c.dropId, 2*R);
+    EXPECT_NEAR(pen, 1 - 18.0/16.0, 0.01);
+    EXPECT_EQ(regimeOf(ca, dropMass, 0, false, true, 0, pen), "flocculation");
+}
+
+
+TEST(clusterAnalysis, mergedHemispheresPenetrateWithoutCrossing)
+{
+    // Two equal drops merged into one sphere, each drop a hemisphere: no
+    // particle crosses the plane x = 0, yet the centres of mass are only
+    // 2 (3 R/8) apart, R = 2^(1/3) R_drop
+    sphParticles c;
+    const scalar R = 12*dx;
+    addEllipsoid(c, point::zero, vector::uniform(R), 0);
+    forAll(c.dropId, i)
+    {
+        c.dropId[i] = c.x[i].x() > 0;
+    }
+    const scalar Rdrop = R/Foam::cbrt(2.0);
+    const scalar pen = collisionRegime::penetration(c.x, c.mass, c.dropId, 2*Rdrop);
+    EXPECT_NEAR(pen, 1 - 0.75*R/(2*Rdrop), 0.02);
+    const clusterAnalysis ca(analyse(c));
+    ASSERT_EQ(ca.clusters().size(), 1);
+    EXPECT_EQ(regimeOf(ca, 0.5*sum(c.mass), 0, true, true, 0, pen), "coalescence");
+    // With mixing but no penetration it is coalescence too
+    EXPECT_EQ(regimeOf(ca, 0.5*sum(c.mass), 0.4, true, true, 0, 0), "coalescence");
 }
 
 

@@ -4,6 +4,7 @@
 #include "densityReinitialisation.H"
 #include "sphSystem.H"
 #include "surfaceTension.H"
+#include "viscosityModel.H"
 #include "testHelpers.H"
 #include <gtest/gtest.h>
 
@@ -155,4 +156,86 @@ TEST(modelSelection, surfaceTensionModels)
         );
     });
     EXPECT_NE(msg.find("sigma"), std::string::npos) << msg;
+}
+
+
+TEST(modelSelection, viscosityModels)
+{
+    using sphTest::dictFromString;
+
+    // The paper's cases: artificialViscosity alone is the artificial model
+    autoPtr<viscosityModel> v
+    (
+        viscosityModel::New
+        (
+            dictFromString("artificialViscosity { alpha 0.1; beta 0.2; }")
+        )
+    );
+    EXPECT_EQ(v->alpha(), 0.1);
+    EXPECT_EQ(v->beta(), 0.2);
+    EXPECT_EQ(v->mu(), 0);
+
+    v = viscosityModel::New
+    (
+        dictFromString("viscosity { model artificial; alpha 0.05; }")
+    );
+    EXPECT_EQ(v->type(), "artificial");
+    EXPECT_EQ(v->alpha(), 0.05);
+    EXPECT_EQ(v->beta(), 0);
+
+    // morris: water by default, with an optional stabilising term
+    v = viscosityModel::New
+    (
+        dictFromString
+        (
+            "viscosity { model morris; } artificialViscosity { alpha 0.02; }"
+        )
+    );
+    EXPECT_EQ(v->type(), "morris");
+    EXPECT_EQ(v->mu(), 1.0e-3);
+    EXPECT_EQ(v->alpha(), 0.02);
+    EXPECT_NEAR(v->effectiveMu(1000, 20, 1e-6), 1e-3 + 1000*0.02*20*1e-6/10, 1e-15);
+
+    v = viscosityModel::New(dictFromString("viscosity { model none; }"));
+    EXPECT_EQ(v->alpha(), 0);
+    EXPECT_EQ(v->mu(), 0);
+
+    const std::string unknown = ioErrorOf([]
+    {
+        viscosityModel::New(dictFromString("viscosity { model sutherland; }"));
+    });
+    EXPECT_NE(unknown.find("sutherland"), std::string::npos) << unknown;
+    EXPECT_NE(unknown.find("morris"), std::string::npos) << unknown;
+    EXPECT_NE(unknown.find("artificial"), std::string::npos) << unknown;
+
+    const std::string twice = ioErrorOf([]
+    {
+        viscosityModel::New
+        (
+            dictFromString
+            (
+                "viscosity { model artificial; alpha 0.1; }"
+                " artificialViscosity { alpha 0.1; }"
+            )
+        );
+    });
+    EXPECT_NE(twice.find("one place"), std::string::npos) << twice;
+
+    const std::string negative = ioErrorOf([]
+    {
+        viscosityModel::New
+        (
+            dictFromString("viscosity { model morris; mu -1; }")
+        );
+    });
+    EXPECT_NE(negative.find("mu"), std::string::npos) << negative;
+
+    const std::string misspelt = ioErrorOf([]
+    {
+        viscosityModel::New
+        (
+            dictFromString("viscosity { model morris; nu 1e-6; }")
+        );
+    });
+    EXPECT_NE(misspelt.find("nu"), std::string::npos) << misspelt;
 }

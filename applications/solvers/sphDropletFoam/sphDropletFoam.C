@@ -69,7 +69,7 @@ int main(int argc, char *argv[])
 
     // Nothing was written so far: from here on the run writes its results
     sphHistory history(runTime);
-    history.write(sph.cloud());
+    history.write(sph.cloud(), sph.surfaceEnergy());
     if (!restarting)
     {
         vtkWriter.write(sph.cloud(), sph.pressure());
@@ -133,7 +133,7 @@ int main(int argc, char *argv[])
 
         if (logging)
         {
-            history.write(sph.cloud());
+            history.write(sph.cloud(), sph.surfaceEnergy());
 
             const scalar elapsed =
                 std::chrono::duration<double>

@@ -24,6 +24,10 @@ Foam::collisionRegime::collisionRegime(const dictionary& dict)
         dict.getOrDefault<label>("minSatelliteParticles", 2)
     ),
     mixingThreshold_(dict.getOrDefault<scalar>("mixingThreshold", 0.02)),
+    penetrationThreshold_
+    (
+        dict.getOrDefault<scalar>("penetrationThreshold", 0.3)
+    ),
     reflexiveMaxB_(dict.getOrDefault<scalar>("reflexiveMaxB", 0.3))
 {
     if (satelliteMassFraction_ <= 0 || satelliteMassFraction_ >= 1)
@@ -33,11 +37,16 @@ Foam::collisionRegime::collisionRegime(const dictionary& dict)
             << " must be in (0, 1), but is " << satelliteMassFraction_ << nl
             << exit(FatalIOError);
     }
-    if (minSatelliteParticles_ < 1 || mixingThreshold_ <= 0)
+    if
+    (
+        minSatelliteParticles_ < 1 || mixingThreshold_ <= 0
+     || penetrationThreshold_ <= 0
+    )
     {
         FatalIOErrorInFunction(dict)
-            << "Entries 'minSatelliteParticles' and 'mixingThreshold' in "
-            << dict.name() << " must be positive" << nl
+            << "Entries 'minSatelliteParticles', 'mixingThreshold' and "
+            << "'penetrationThreshold' in " << dict.name()
+            << " must be positive" << nl
             << exit(FatalIOError);
     }
 }
@@ -74,6 +83,7 @@ Foam::collisionRegime::regime Foam::collisionRegime::classify
     const List<sphCluster>& clusters,
     const scalar smallestDropMass,
     const scalar mixingIndex,
+    const scalar penetration,
     const bool everMerged,
     const bool everTouched,
     const scalar impactParameter
@@ -93,13 +103,13 @@ Foam::collisionRegime::regime Foam::collisionRegime::classify
             return regime::fragmentation;
         }
         return
-            mixingIndex >= mixingThreshold_
+            merged(mixingIndex, penetration)
           ? regime::coalescence
           : regime::flocculation;
     }
 
-    // Two or more drops again
-    if (!everMerged || mixingIndex < mixingThreshold_)
+    // Two or more drops again: bouncing if they never merged
+    if (!everMerged)
     {
         return regime::bouncing;
     }
@@ -107,4 +117,31 @@ Foam::collisionRegime::regime Foam::collisionRegime::classify
         impactParameter < reflexiveMaxB_
       ? regime::reflexiveSeparation
       : regime::stretchingSeparation;
+}
+
+
+Foam::scalar Foam::collisionRegime::penetration
+(
+    const UList<point>& x,
+    const UList<scalar>& mass,
+    const UList<label>& dropId,
+    const scalar contactDistance
+)
+{
+    vector mx[2] = {Zero, Zero};
+    scalar m[2] = {0, 0};
+    forAll(x, i)
+    {
+        const label d = dropId[i];
+        if (d == 0 || d == 1)
+        {
+            m[d] += mass[i];
+            mx[d] += mass[i]*x[i];
+        }
+    }
+    if (m[0] <= 0 || m[1] <= 0)
+    {
+        return 0;
+    }
+    return 1 - mag(mx[1]/m[1] - mx[0]/m[0])/contactDistance;
 }

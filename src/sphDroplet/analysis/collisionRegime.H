@@ -6,12 +6,17 @@ Class
 
 Description
     Classifies the outcome of a binary collision from the clusters, the
-    mixing index and what happened before (whether the drops ever formed
-    one cluster):
+    mixing index, the penetration and what happened before (whether the
+    drops ever formed one cluster):
 
       - none: the drops have not touched;
-      - coalescence: one body, and at least mixingThreshold of the
-        particles of each drop crossed the initial contact plane;
+      - coalescence: one body that has merged: at least mixingThreshold of
+        the particles of each drop crossed the initial contact plane, or
+        the drops' centres of mass approached by penetrationThreshold of
+        R1 + R2 (two equal drops merged into a sphere: 0.53; a doublet
+        with a flat contact: about 0.16). The second test is the one that
+        works for head-on collisions of equal drops, whose mirror symmetry
+        keeps every particle on its own side of the plane;
       - flocculation: one body (the drops stay attached) without that
         penetration, as in the paper at We 0.18;
       - fragmentation: one body and satellite drops;
@@ -29,6 +34,7 @@ Description
         satelliteMassFraction   0.1;
         minSatelliteParticles   2;
         mixingThreshold         0.02;
+        penetrationThreshold    0.3;
         reflexiveMaxB           0.3;
     \endverbatim
 
@@ -78,6 +84,7 @@ private:
     scalar satelliteMassFraction_;
     label minSatelliteParticles_;
     scalar mixingThreshold_;
+    scalar penetrationThreshold_;
     scalar reflexiveMaxB_;
 
 
@@ -99,14 +106,29 @@ public:
         const List<sphCluster>& clusters,
         const scalar smallestDropMass,
         const scalar mixingIndex,
+        const scalar penetration,
         const bool everMerged,
         const bool everTouched,
         const scalar impactParameter
     ) const;
 
-    scalar mixingThreshold() const
+    //- Penetration 1 - d/contactDistance, d the distance between the
+    //  centres of mass of the particles of drops 0 and 1 (0 when either
+    //  drop has no particle)
+    static scalar penetration
+    (
+        const UList<point>& x,
+        const UList<scalar>& mass,
+        const UList<label>& dropId,
+        const scalar contactDistance
+    );
+
+    //- Have the drops merged (mixed or penetrated)?
+    bool merged(const scalar mixingIndex, const scalar penetration) const
     {
-        return mixingThreshold_;
+        return
+            mixingIndex >= mixingThreshold_
+         || penetration >= penetrationThreshold_;
     }
 };
 

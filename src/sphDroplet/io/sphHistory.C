@@ -22,8 +22,10 @@ Foam::sphHistory::sphHistory(const Time& runTime)
 
     energyFile_()
         << "# Energy of the cloud [J]" << nl
+        << "# total = kinetic + internal + surface; surface: the potential"
+        << " energy of a pair-force surface tension (0 for the others)" << nl
         << "# Time" << tab << "kinetic" << tab << "internal" << tab
-        << "total" << endl;
+        << "total" << tab << "surface" << endl;
     conservationFile_()
         << "# Conservation: mass [kg], linear momentum [kg m/s]" << nl
         << "# Time" << tab << "mass" << tab << "momentum_x" << tab
@@ -32,15 +34,19 @@ Foam::sphHistory::sphHistory(const Time& runTime)
 }
 
 
-void Foam::sphHistory::write(const sphParticles& cloud)
+void Foam::sphHistory::write
+(
+    const sphParticles& cloud,
+    const scalar surfaceEnergy
+)
 {
     const scalar ke = cloud.kineticEnergy();
     const scalar ie = cloud.internalEnergy();
     const vector mom = cloud.momentum();
 
     energyFile_()
-        << runTime_.value() << tab << ke << tab << ie << tab << ke + ie
-        << endl;
+        << runTime_.value() << tab << ke << tab << ie << tab << ke + ie + surfaceEnergy
+        << tab << surfaceEnergy << endl;
     conservationFile_()
         << runTime_.value() << tab << cloud.totalMass() << tab
         << mom.x() << tab << mom.y() << tab << mom.z() << tab

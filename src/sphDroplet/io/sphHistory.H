@@ -37,7 +37,7 @@ public:
     explicit sphHistory(const Time& runTime);
 
     //- Append the current state
-    void write(const sphParticles& cloud);
+    void write(const sphParticles& cloud, const scalar surfaceEnergy);
 };
 
 } // End namespace Foam

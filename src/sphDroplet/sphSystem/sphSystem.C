@@ -34,11 +34,12 @@ Foam::sphSystem::sphSystem
         )
     ),
     surfaceTension_(surfaceTension::New(sphDict)),
+    viscosity_(viscosityModel::New(sphDict)),
     treatment_(densityTreatmentNames.get("densityTreatment", sphDict)),
     xsphEpsilon_(0),
-    alpha_(0),
-    beta_(0),
-    mu_(0),
+    alpha_(viscosity_->alpha()),
+    beta_(viscosity_->beta()),
+    mu_(viscosity_->mu()),
     internalEnergy_(sphDict.get<bool>("internalEnergy")),
     neighbours_(kernel_->rSupport()),
     domain_(domain),
@@ -58,27 +59,6 @@ Foam::sphSystem::sphSystem
         }
     );
 
-    if (const dictionary* viscDict = sphDict.findDict("viscosity"))
-    {
-        sphTools::checkKeywords(*viscDict, {"model", "mu"});
-        const word model(viscDict->get<word>("model"));
-        if (model == "morris")
-        {
-            mu_ = sphTools::getPositive(*viscDict, "mu");
-        }
-        else if (model != "none")
-        {
-            FatalIOErrorInFunction(*viscDict)
-                << "Unknown viscosity model " << model << " in entry 'model' of "
-                << viscDict->name() << nl << nl
-                << "Valid viscosity models :" << nl
-                << "2(none morris)" << nl
-                << exit(FatalIOError);
-        }
-        Info<< "Laminar viscosity: " << model << ", mu = " << mu_ << " Pa s"
-            << endl;
-    }
-
     const dictionary& xsphDict = sphDict.subDict("XSPH");
     sphTools::checkKeywords(xsphDict, {"epsilon"});
     xsphEpsilon_ = xsphDict.get<scalar>("epsilon");
@@ -87,18 +67,6 @@ Foam::sphSystem::sphSystem
         FatalIOErrorInFunction(xsphDict)
             << "Entry 'epsilon' in " << xsphDict.name()
             << " must be in [0, 1], but is " << xsphEpsilon_ << nl
-            << exit(FatalIOError);
-    }
-
-    const dictionary& avDict = sphDict.subDict("artificialViscosity");
-    sphTools::checkKeywords(avDict, {"alpha", "beta"});
-    alpha_ = avDict.get<scalar>("alpha");
-    beta_ = avDict.get<scalar>("beta");
-    if (alpha_ < 0 || beta_ < 0)
-    {
-        FatalIOErrorInFunction(avDict)
-            << "Entries 'alpha' and 'beta' in " << avDict.name()
-            << " must be >= 0, but are " << alpha_ << " and " << beta_ << nl
             << exit(FatalIOError);
     }
 
@@ -114,7 +82,6 @@ Foam::sphSystem::sphSystem
 
     Info<< "Density treatment: " << densityTreatmentNames[treatment_] << nl
         << "XSPH epsilon: " << xsphEpsilon_ << nl
-        << "Artificial viscosity: alpha " << alpha_ << ", beta " << beta_ << nl
         << "Internal energy equation: " << Switch(internalEnergy_) << nl
         << "Time integration: kick-drift-kick leapfrog" << nl
         << "Sound speed at rho0: " << eos_->c0() << " m/s" << endl;
@@ -621,7 +588,19 @@ Foam::tmp<Foam::scalarField> Foam::sphSystem::pressure() const
     {
         p[i] = eos_->p(cloud_.rho[i], cloud_.e[i]);
     }
+    // The neighbour list is that of the current positions (rebuilt after
+    // the drift of each step)
+    surfaceTension_->addPressure
+    (
+        cloud_, cloud_.rho, neighbours_, kernel_(), p
+    );
     return tp;
+}
+
+
+Foam::scalar Foam::sphSystem::surfaceEnergy() const
+{
+    return surfaceTension_->surfaceEnergy(cloud_, neighbours_, kernel_());
 }
 
 

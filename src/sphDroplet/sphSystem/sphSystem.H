@@ -41,7 +41,8 @@ Description
         du_i/dt += sum_j m_j (mu_i + mu_j)/(rho_i rho_j)
                    (r_ij . grad_i W_ij)/(r_ij^2 + 0.01 h^2) (u_i - u_j)
 
-    with its heat in e, from viscosity { model morris; mu <Pa s>; }.
+    with its heat in e, from viscosity { model morris; mu <Pa s>; }
+    (Foam::viscosityModel: none, artificial or morris).
 
     Time step: dt = min(maxCo h/max(c_i(1 + 0.6 alpha) + |u_i|),
                         0.25 sqrt(h/max|a_i|),
@@ -58,6 +59,7 @@ Description
 #include "equationOfState.H"
 #include "densityReinitialisation.H"
 #include "surfaceTension.H"
+#include "viscosityModel.H"
 #include "cellLinkedList.H"
 #include "boundBox.H"
 #include "Enum.H"
@@ -91,6 +93,7 @@ private:
         autoPtr<equationOfState> eos_;
         autoPtr<densityReinitialisation> reinit_;
         autoPtr<surfaceTension> surfaceTension_;
+        autoPtr<viscosityModel> viscosity_;
 
         //- Options
         densityTreatment treatment_;
@@ -190,6 +193,10 @@ public:
         //- Pressure of the current density and energy
         tmp<scalarField> pressure() const;
 
+        //- Surface energy of the surface-tension model [J] (0 without a
+        //  potential)
+        scalar surfaceEnergy() const;
+
         //- Remove the particles not flagged to keep, reporting the reason;
         //  return how many
         label removeParticles(const boolList& keepFlags, const word& reason);
@@ -264,6 +271,12 @@ public:
         scalar mu() const
         {
             return mu_;
+        }
+
+        //- Surface tension of the surface-tension model [N/m] (0 without)
+        scalar sigma() const
+        {
+            return surfaceTension_->sigma();
         }
 
         //- The surface-tension model

@@ -32,13 +32,14 @@ Foam::functionObjects::collisionOutcome::collisionOutcome
     counts_(),
     mixing0_(0),
     mixing1_(0),
+    penetration_(0),
     massFraction_(1),
     lastTime_(runTime.value())
 {
     writeColumns
     (
         "Time nClusters nDrops nSatellites nStrays mixing0 mixing1 "
-        "regime a1 b1 c1 massFraction1 pCentre1"
+        "regime a1 b1 c1 massFraction1 pCentre1 penetration"
     );
 }
 
@@ -63,7 +64,10 @@ bool Foam::functionObjects::collisionOutcome::execute()
         return true;
     }
 
-    // Mixing: particles of drop 0 on the side of drop 1, and vice versa
+    // Mixing: particles of drop 0 on the side of drop 1, and vice versa.
+    // Penetration: how far the drops' centres of mass have approached,
+    // which needs no particle to cross the plane (two equal drops on
+    // mirror lattices keep every particle on its own side)
     label n0 = 0, n1 = 0, cross0 = 0, cross1 = 0;
     forAll(c.x, i)
     {
@@ -81,6 +85,10 @@ bool Foam::functionObjects::collisionOutcome::execute()
     }
     mixing0_ = n0 ? scalar(cross0)/n0 : 0;
     mixing1_ = n1 ? scalar(cross1)/n1 : 0;
+    penetration_ = collisionRegime::penetration
+    (
+        c.x, c.mass, c.dropId, 0.5*(par.dSmall + par.dLarge)
+    );
 
     bool touching = false;
     for (const sphCluster& cl : clusters)
@@ -95,7 +103,7 @@ bool Foam::functionObjects::collisionOutcome::execute()
     if
     (
         touching && !everMerged_
-     && min(mixing0_, mixing1_) >= classifier_.mixingThreshold()
+     && classifier_.merged(min(mixing0_, mixing1_), penetration_)
     )
     {
         everMerged_ = true;
@@ -111,6 +119,7 @@ bool Foam::functionObjects::collisionOutcome::execute()
             clusters,
             smallest,
             min(mixing0_, mixing1_),
+            penetration_,
             everMerged_,
             everTouched_,
             par.impactParameter
@@ -137,11 +146,12 @@ bool Foam::functionObjects::collisionOutcome::execute()
         << mixing0_ << tab << mixing1_ << tab << regime_ << tab
         << big.semiAxes.x() << tab << big.semiAxes.y() << tab
         << big.semiAxes.z() << tab << big.mass/sum(par.dropMass) << tab
-        << pc << endl;
+        << pc << tab << penetration_ << endl;
 
     Log << type() << " " << name() << ": " << regime_ << ", "
         << counts_.nDrops << " drops, " << counts_.nSatellites
-        << " satellites, mixing " << mixing0_ << " " << mixing1_ << endl;
+        << " satellites, mixing " << mixing0_ << " " << mixing1_
+        << ", penetration " << penetration_ << endl;
 
     return true;
 }
@@ -170,7 +180,11 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
     }
     const scalar sigma = max(pc, 0)*R/2;       // Young-Laplace, 3D
     const scalar sigmaPaper = max(pc, 0)*R;    // the paper's eq. (21)
-    const scalar mu = rho0*sph.artificialNu();
+    // We and Oh with the model's sigma if it has one, else the measured one
+    const scalar sigmaModel = sph.sigma();
+    const scalar sigmaWe = sigmaModel > 0 ? sigmaModel : sigma;
+    // The laminar viscosity plus the equivalent of the artificial one
+    const scalar mu = sph.mu() + rho0*sph.artificialNu();
 
     // -1 marks a number that the run cannot define (no positive Laplace
     // pressure, or no viscosity)
@@ -210,8 +224,12 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
         << "mixingIndex         " << 0.5*(mixing0_ + mixing1_) << ";" << nl
         << "mixingIndexDrops    (" << mixing0_ << " " << mixing1_ << ");"
         << nl
+        << "penetration         " << penetration_ << ";"
+        << "   // 1 - (distance of the drops' centres)/(R1 + R2)" << nl
         << "touchTime           " << touchTime_ << ";" << nl
         << "mergeTime           " << mergeTime_ << ";" << nl
+        << "sigma               " << sph.sigma() << ";"
+        << "   // of the surface-tension model (0: none)" << nl
         << "relativeVelocity    " << par.relativeVelocity << ";" << nl
         << "diameter            " << par.dSmall << ";" << nl
         << "impactParameter     " << par.impactParameter << ";" << nl
@@ -222,16 +240,23 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
         << "   // Young-Laplace: pCentre = 2 sigma/R" << nl
         << "sigmaPaper          " << sigmaPaper << ";"
         << "   // paper's eq. (21): pCentre = sigma/R" << nl
-        << "weberNumber         " << defined(sigma > 0, par.weber(rho0, sigma))
+        << "weberNumber         "
+        << defined(sigmaModel > 0 || sigma > 0, par.weber(rho0, sigmaWe))
+        << "   // with " << (sigmaModel > 0 ? "sigma" : "sigmaLaplace") << nl
+        << "weberNumberLaplace  " << defined(sigma > 0, par.weber(rho0, sigma))
         << nl
         << "weberNumberPaper    "
         << defined(sigma > 0, par.weber(rho0, sigmaPaper)) << nl
         << "viscosity           " << mu << ";"
-        << "   // equivalent of the artificial viscosity" << nl
+        << "   // laminar + equivalent of the artificial viscosity" << nl
         << "reynoldsNumber      " << defined(mu > 0, par.reynolds(rho0, mu))
         << nl
         << "ohnesorgeNumber     "
-        << defined(sigma > 0 && mu > 0, par.ohnesorge(rho0, mu, sigma))
+        << defined
+           (
+               (sigmaModel > 0 || sigma > 0) && mu > 0,
+               par.ohnesorge(rho0, mu, sigmaWe)
+           )
         << nl << nl;
     IOobject::writeEndDivider(os);
 }

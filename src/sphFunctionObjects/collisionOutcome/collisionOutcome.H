@@ -11,6 +11,10 @@ Description
       - the mixing (penetration) index: the fraction of each drop's
         particles that have crossed the initial contact plane (which moves
         with the centre of mass);
+      - the penetration: 1 - d/(R1 + R2), d the distance between the
+        centres of mass of the two drops' particles: 0 for drops that just
+        touch, about 0.16 for a doublet with a flat contact, 0.53 for two
+        equal drops merged into one sphere (each a hemisphere);
       - the regime (Foam::collisionRegime: coalescence, flocculation,
         fragmentation, bouncing, reflexive or stretching separation).
 
@@ -24,11 +28,14 @@ Description
 
     sigmaLaplace is measured as in the paper, from the pressure at the
     centre of the largest drop, with Young-Laplace in 3D (Delta p = 2
-    sigma/R); weberNumber uses it, weberNumberPaper uses the paper's eq. (21)
-    (Delta p = sigma/R), which halves We. Since sigma comes from the cloud
-    itself, it is the time average of the centre pressure over the last half
-    of the executions that found one body. reynoldsNumber uses the
-    viscosity equivalent to the artificial viscosity, mu = rho0 alpha c0 h/10.
+    sigma/R); sigmaPaper with the paper's eq. (21) (Delta p = sigma/R),
+    which halves We (weberNumberLaplace, weberNumberPaper). weberNumber and
+    ohnesorgeNumber use the sigma of the surface-tension model when there
+    is one (entry sigma), else sigmaLaplace. Since the measured sigma comes
+    from the cloud itself, it is the time average of the centre pressure
+    over the last half of the executions that found one body.
+    reynoldsNumber uses the laminar viscosity plus the equivalent of the
+    artificial viscosity, mu + rho0 alpha c0 h/10.
 
     \verbatim
     collisionOutcome
@@ -43,6 +50,7 @@ Description
         satelliteMassFraction   0.1;
         minSatelliteParticles   2;
         mixingThreshold         0.02;
+        penetrationThreshold    0.3;
         reflexiveMaxB           0.3;
     }
     \endverbatim
@@ -83,6 +91,7 @@ class collisionOutcome
         word regime_;
         collisionRegime::counts counts_;
         scalar mixing0_, mixing1_;
+        scalar penetration_;
         scalar massFraction_;
         scalar lastTime_;
 

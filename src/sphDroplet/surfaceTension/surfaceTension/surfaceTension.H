@@ -11,7 +11,7 @@ Description
     \verbatim
         surfaceTension
         {
-            model   csf;        // none | csf
+            model   csf;        // none | csf | pairwiseForce
             sigma   0.0728;     // [N/m]
         }
     \endverbatim
@@ -80,6 +80,30 @@ public:
         const sphKernel& kernel,
         vectorField& dUdt
     ) const = 0;
+
+    //- Potential (surface) energy of the model [J], for the energy
+    //  balance; 0 for a model without a potential
+    virtual scalar surfaceEnergy
+    (
+        const sphParticles& cloud,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel
+    ) const
+    {
+        return 0;
+    }
+
+    //- Add the model's part of the mechanical pressure (a pair force's
+    //  virial) to p; none for a body-force model
+    virtual void addPressure
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel,
+        scalarField& p
+    ) const
+    {}
 };
 
 } // End namespace Foam

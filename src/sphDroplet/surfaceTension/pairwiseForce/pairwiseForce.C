@@ -1,0 +1,211 @@
+#include "pairwiseForce.H"
+#include "sphDictionaryCheck.H"
+#include "mathematicalConstants.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace surfaceTensions
+{
+    defineTypeNameAndDebug(pairwiseForce, 0);
+    addToRunTimeSelectionTable(surfaceTension, pairwiseForce, dictionary);
+}
+}
+
+using Foam::constant::mathematical::pi;
+
+
+Foam::surfaceTensions::pairwiseForce::pairwiseForce(const dictionary& dict)
+:
+    surfaceTension(dict),
+    rangeByH_(dict.getOrDefault<scalar>("rangeByH", 2)),
+    calibrated_(false),
+    range_(0),
+    strength_(0),
+    bulkEnergy_(0)
+{
+    sphTools::checkKeywords(dict, {"model", "sigma", "rangeByH"});
+    sigma_ = sphTools::getPositive(dict, "sigma");
+    if (rangeByH_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'rangeByH' in " << dict.name()
+            << " must be positive, but is " << rangeByH_ << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::scalar Foam::surfaceTensions::pairwiseForce::force1
+(
+    const scalar r,
+    const scalar R
+)
+{
+    return r < R ? std::cos(1.5*pi*r/R) : 0;
+}
+
+
+Foam::scalar Foam::surfaceTensions::pairwiseForce::potential1
+(
+    const scalar r,
+    const scalar R
+)
+{
+    return r < R ? -(2*R/(3*pi))*(1 + std::sin(1.5*pi*r/R)) : 0;
+}
+
+
+void Foam::surfaceTensions::pairwiseForce::latticeSums
+(
+    const scalar R,
+    const scalar dx,
+    scalar& sigma1,
+    scalar& e1
+)
+{
+    const label nMax = label(std::ceil(R/dx)) + 1;
+    sigma1 = 0;
+    e1 = 0;
+    for (label a = -nMax; a <= nMax; ++a)
+    {
+        for (label b = -nMax; b <= nMax; ++b)
+        {
+            for (label c = -nMax; c <= nMax; ++c)
+            {
+                if (a == 0 && b == 0 && c == 0) continue;
+                const scalar u =
+                    potential1(dx*std::sqrt(scalar(a*a + b*b + c*c)), R);
+                e1 += 0.5*u;
+                // Pairs across the plane between x = 0 and x = dx: a column
+                // holds a such pairs at separation a > 0
+                if (a > 0)
+                {
+                    sigma1 -= a*u/(2*sqr(dx));
+                }
+            }
+        }
+    }
+}
+
+
+void Foam::surfaceTensions::pairwiseForce::calibrate
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const sphKernel& kernel
+) const
+{
+    if (calibrated_ || cloud.size() == 0)
+    {
+        return;
+    }
+    range_ = min(rangeByH_*kernel.h(), kernel.rSupport());
+    // The spacing of the cloud: the cube root of the mean particle volume
+    scalar V = 0;
+    forAll(rho, i)
+    {
+        V += cloud.mass[i]/rho[i];
+    }
+    const scalar dx = std::cbrt(V/cloud.size());
+    scalar sigma1, e1;
+    latticeSums(range_, dx, sigma1, e1);
+    if (sigma1 <= 0)
+    {
+        FatalErrorInFunction
+            << "pairwiseForce: range " << range_ << " m holds no attractive"
+            << " lattice pair at spacing " << dx << " m" << exit(FatalError);
+    }
+    strength_ = sigma_/sigma1;
+    bulkEnergy_ = strength_*e1;
+    calibrated_ = true;
+    Info<< "pairwiseForce: range " << range_ << " m (" << range_/dx
+        << " dx), strength s = " << strength_ << " N from sigma = "
+        << sigma_ << " N/m on the cubic lattice of dx = " << dx << " m"
+        << endl;
+}
+
+
+void Foam::surfaceTensions::pairwiseForce::addAcceleration
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel,
+    vectorField& dUdt
+) const
+{
+    calibrate(cloud, rho, kernel);
+    const scalar R = range_;
+    const scalar s = strength_;
+    vectorField a(cloud.size(), Zero);
+    neighbours.forEachNeighbour
+    (
+        cloud.x,
+        sqr(R),
+        [&](const label i, const label, const vector& rij, const scalar r2)
+        {
+            const scalar r = std::sqrt(r2);
+            a[i] += (s*force1(r, R)/max(r, VSMALL))*rij;
+        }
+    );
+    forAll(dUdt, i)
+    {
+        dUdt[i] += a[i]/cloud.mass[i];
+    }
+}
+
+
+Foam::scalar Foam::surfaceTensions::pairwiseForce::surfaceEnergy
+(
+    const sphParticles& cloud,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel
+) const
+{
+    if (!calibrated_)
+    {
+        return 0;
+    }
+    const scalar R = range_;
+    scalarField u(cloud.size(), Zero);
+    neighbours.forEachNeighbour
+    (
+        cloud.x,
+        sqr(R),
+        [&](const label i, const label, const vector&, const scalar r2)
+        {
+            u[i] += 0.5*potential1(std::sqrt(r2), R);
+        }
+    );
+    return strength_*sum(u) - cloud.size()*bulkEnergy_;
+}
+
+
+void Foam::surfaceTensions::pairwiseForce::addPressure
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel,
+    scalarField& p
+) const
+{
+    calibrate(cloud, rho, kernel);
+    const scalar R = range_;
+    scalarField w(cloud.size(), Zero);
+    neighbours.forEachNeighbour
+    (
+        cloud.x,
+        sqr(R),
+        [&](const label i, const label, const vector&, const scalar r2)
+        {
+            const scalar r = std::sqrt(r2);
+            w[i] += r*force1(r, R);
+        }
+    );
+    forAll(p, i)
+    {
+        p[i] += strength_*rho[i]/(6*cloud.mass[i])*w[i];
+    }
+}

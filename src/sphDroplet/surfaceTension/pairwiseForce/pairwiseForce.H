@@ -1,0 +1,139 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Class
+    Foam::surfaceTensions::pairwiseForce
+
+Description
+    Inter-particle pairwise force of Tartakovsky & Meakin (2005), repulsive
+    at short range and attractive at long range:
+
+        F_ij = s cos(3 pi r_ij/(2 R)) (x_i - x_j)/r_ij,    r_ij <= R,
+        m_i du_i/dt += sum_j F_ij,
+
+    with R the range (rangeByH h; default the kernel support 2h). It is a
+    central pair force: linear momentum is conserved to round-off, and it
+    derives from the pair potential
+
+        u(r) = - s (2R/(3 pi)) (1 + sin(3 pi r/(2 R))),    u(R) = 0,
+
+    so kinetic + internal + sum_pairs u is conserved (the surface energy is
+    reported as sum_pairs u minus the bulk value N e_b).
+
+    Calibration from sigma [N/m]: on the simple cubic lattice of spacing dx
+    that the drops start from, the work per unit area to split the lattice
+    along a lattice plane is 2 sigma,
+
+        sigma = - s/(2 dx^2) sum_{d >= 1} d sum_{ny, nz} u1(dx |(d, ny, nz)|),
+
+    u1 the potential for s = 1, so s = sigma/sigma1. dx is the spacing of
+    the cloud (cube root of the mean particle volume at the first call). The same lattice sums
+    give the bulk energy per particle e_b = 1/2 sum_{n != 0} u(dx |n|).
+
+    The force adds a virial pressure p_v,i = rho_i/(6 m_i) sum_j r_ij . F_ij
+    to the mechanical pressure; addPressure() adds it, so a drop's centre
+    pressure is compared with 2 sigma/R as the total of the two.
+
+    \verbatim
+        surfaceTension
+        {
+            model       pairwiseForce;
+            sigma       0.0728;     // [N/m]
+            rangeByH    2;          // optional, R/h (<= the kernel support)
+        }
+    \endverbatim
+
+SourceFiles
+    pairwiseForce.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef surfaceTensions_pairwiseForce_H
+#define surfaceTensions_pairwiseForce_H
+
+#include "surfaceTension.H"
+
+namespace Foam
+{
+namespace surfaceTensions
+{
+
+class pairwiseForce
+:
+    public surfaceTension
+{
+    //- Range over the smoothing length
+    scalar rangeByH_;
+
+    //- Calibration, on the first call (the spacing is known then)
+    mutable bool calibrated_;
+    mutable scalar range_;
+    mutable scalar strength_;
+    mutable scalar bulkEnergy_;
+
+    //- Calibrate on the cubic lattice of the cloud's spacing
+    void calibrate(const sphParticles& cloud, const scalarField& rho,
+        const sphKernel& kernel) const;
+
+
+public:
+
+    TypeName("pairwiseForce");
+
+    explicit pairwiseForce(const dictionary& dict);
+
+    //- Lattice sums for s = 1: the surface energy per area sigma1 and the
+    //  bulk energy per particle e1, for range R and spacing dx
+    static void latticeSums
+    (
+        const scalar R,
+        const scalar dx,
+        scalar& sigma1,
+        scalar& e1
+    );
+
+    //- The force magnitude and the potential for s = 1
+    static scalar force1(const scalar r, const scalar R);
+    static scalar potential1(const scalar r, const scalar R);
+
+    //- The strength s [N] after calibration
+    scalar strength() const
+    {
+        return strength_;
+    }
+
+    virtual label nLoops() const
+    {
+        return 1;
+    }
+
+    virtual void addAcceleration
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel,
+        vectorField& dUdt
+    ) const;
+
+    virtual scalar surfaceEnergy
+    (
+        const sphParticles& cloud,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel
+    ) const;
+
+    virtual void addPressure
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel,
+        scalarField& p
+    ) const;
+};
+
+} // End namespace surfaceTensions
+} // End namespace Foam
+
+#endif
