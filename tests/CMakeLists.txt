@@ -32,6 +32,19 @@ foreach(caseTest Conservation Outputs Restart BadInput Removal Threads Outcome S
         COMMAND bash ${CASES}/test${caseTest}.sh)
 endforeach()
 
+# The paper's three runs at reduced resolution: tutorial, particles per drop,
+# end time, regime, least number of satellites
+add_test(NAME case.Regime.headOnCoalescence
+    COMMAND bash ${CASES}/testTutorialRegime.sh headOnCoalescence 250 2e-05 coalescence)
+add_test(NAME case.Regime.fragmentation
+    COMMAND bash ${CASES}/testTutorialRegime.sh fragmentation 1000 1e-05 fragmentation 1)
+add_test(NAME case.Regime.flocculation
+    COMMAND bash ${CASES}/testTutorialRegime.sh flocculation 250 1e-03 flocculation)
+
+# Validation cases of the physical models, quick modes
+add_test(NAME case.Validation.conservation
+    COMMAND bash ${CASES}/../../tutorials/sphDropletFoam/validation/conservation/Allrun --quick)
+
 # interFoam (VOF) companion cases and the SPH-VOF cross-check (issue 5)
 foreach(caseTest CollisionCase VofPipeline)
     add_test(NAME case.${caseTest}

@@ -184,13 +184,25 @@ TEST(pairwiseForce, cloudConservesMomentumAndEnergy)
 }
 
 
-TEST(pairwiseForce, sigmaIsRequiredAndPositive)
+TEST(pairwiseForce, sigmaDefaultsToWaterAndMustBePositive)
 {
-    EXPECT_ANY_THROW
+    autoPtr<surfaceTension> st
     (
         surfaceTension::New
         (
             sphTest::dictFromString("surfaceTension { model pairwiseForce; }")
+        )
+    );
+    EXPECT_EQ(st->sigma(), surfaceTension::sigmaWater);
+    EXPECT_EQ(surfaceTension::sigmaWater, 0.0728);
+    EXPECT_ANY_THROW
+    (
+        surfaceTension::New
+        (
+            sphTest::dictFromString
+            (
+                "surfaceTension { model pairwiseForce; sigma -1; }"
+            )
         )
     );
     EXPECT_ANY_THROW
@@ -199,7 +211,7 @@ TEST(pairwiseForce, sigmaIsRequiredAndPositive)
         (
             sphTest::dictFromString
             (
-                "surfaceTension { model pairwiseForce; sigma -1; }"
+                "surfaceTension { model pairwiseForce; sigma 0.07; range 2; }"
             )
         )
     );

@@ -23,7 +23,8 @@ Foam::functionObjects::dropShape::dropShape
 {
     writeColumns
     (
-        "Time a b c centre_x centre_y centre_z massFraction nClusters"
+        "Time a b c centre_x centre_y centre_z massFraction nClusters "
+        "a_x a_y a_z"
     );
 }
 
@@ -38,6 +39,21 @@ bool Foam::functionObjects::dropShape::execute()
     }
 
     const sphCluster& big = clusters[0];
+
+    // Semi-axes along the fixed x, y and z: sqrt(5 var), with the variance
+    // along e_d of the ellipsoid sum_k a_k^2 (axis_k . e_d)^2/5. Unlike the
+    // sorted principal axes they follow an oscillation through the sphere.
+    vector aFixed(Zero);
+    for (direction d = 0; d < 3; ++d)
+    {
+        scalar v = 0;
+        for (direction k = 0; k < 3; ++k)
+        {
+            v += sqr(big.semiAxes[k]*big.axes(k, d));
+        }
+        aFixed[d] = Foam::sqrt(v);
+    }
+
     file()
         << time_.value() << tab
         << big.semiAxes.x() << tab << big.semiAxes.y() << tab
@@ -45,7 +61,8 @@ bool Foam::functionObjects::dropShape::execute()
         << big.centre.x() << tab << big.centre.y() << tab
         << big.centre.z() << tab
         << big.mass/sum(obj.system().cloud().mass) << tab
-        << clusters.size() << endl;
+        << clusters.size() << tab
+        << aFixed.x() << tab << aFixed.y() << tab << aFixed.z() << endl;
 
     return true;
 }

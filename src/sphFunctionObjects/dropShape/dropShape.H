@@ -8,10 +8,12 @@ Description
     Shape of the largest drop (cluster) over time, for oscillation and
     deformation studies: the principal semi-axes a >= b >= c of its
     equivalent ellipsoid (from the inertia tensor), its centre and its
-    mass fraction.
+    mass fraction, and its semi-axes along the fixed x, y and z (which,
+    unlike the sorted a, b, c, follow an oscillation through the sphere).
 
     Output postProcessing/<name>/<startTime>/shape.dat:
         time a b c centre_x centre_y centre_z massFraction nClusters
+        a_x a_y a_z
 
 \*---------------------------------------------------------------------------*/
 

@@ -19,7 +19,7 @@ Foam::surfaceTensions::csf::csf(const dictionary& dict)
     freeSurfaceFactor_(dict.getOrDefault<scalar>("freeSurfaceFactor", 2))
 {
     sphTools::checkKeywords(dict, {"model", "sigma", "threshold", "freeSurfaceFactor"});
-    sigma_ = sphTools::getPositive(dict, "sigma");
+    sigma_ = readSigma(dict);
 }
 
 

@@ -25,7 +25,7 @@ Foam::surfaceTensions::pairwiseForce::pairwiseForce(const dictionary& dict)
     bulkEnergy_(0)
 {
     sphTools::checkKeywords(dict, {"model", "sigma", "rangeByH"});
-    sigma_ = sphTools::getPositive(dict, "sigma");
+    sigma_ = readSigma(dict);
     if (rangeByH_ <= 0)
     {
         FatalIOErrorInFunction(dict)

@@ -7,6 +7,8 @@ namespace Foam
     defineRunTimeSelectionTable(surfaceTension, dictionary);
 }
 
+constexpr Foam::scalar Foam::surfaceTension::sigmaWater;
+
 
 Foam::surfaceTension::surfaceTension(const dictionary& dict)
 :
@@ -19,6 +21,18 @@ Foam::surfaceTension::surfaceTension(const dictionary& dict)
             << " must be >= 0, but is " << sigma_ << nl
             << exit(FatalIOError);
     }
+}
+
+
+Foam::scalar Foam::surfaceTension::readSigma(const dictionary& dict)
+{
+    if (dict.found("sigma"))
+    {
+        return sphTools::getPositive(dict, "sigma");
+    }
+    Info<< "surfaceTension: no entry 'sigma' in " << dict.name()
+        << ", water: sigma = " << sigmaWater << " N/m" << endl;
+    return sigmaWater;
 }
 
 

@@ -42,7 +42,13 @@ protected:
     //- Surface tension [N/m]
     scalar sigma_;
 
+    //- sigma from the dictionary, > 0; water (sigmaWater) if not given
+    static scalar readSigma(const dictionary& dict);
+
 public:
+
+    //- Water at 20 C [N/m], the default of the physical models
+    static constexpr scalar sigmaWater = 0.0728;
 
     TypeName("surfaceTension");
 

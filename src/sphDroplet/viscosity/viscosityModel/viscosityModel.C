@@ -7,6 +7,8 @@ namespace Foam
     defineRunTimeSelectionTable(viscosityModel, dictionary);
 }
 
+constexpr Foam::scalar Foam::viscosityModel::muWater;
+
 
 Foam::viscosityModel::viscosityModel()
 :
