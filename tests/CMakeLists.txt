@@ -42,8 +42,13 @@ add_test(NAME case.Regime.flocculation
     COMMAND bash ${CASES}/testTutorialRegime.sh flocculation 250 1e-03 flocculation)
 
 # Validation cases of the physical models, quick modes
+set(VALIDATION ${CMAKE_CURRENT_SOURCE_DIR}/../tutorials/sphDropletFoam/validation)
 add_test(NAME case.Validation.conservation
-    COMMAND bash ${CASES}/../../tutorials/sphDropletFoam/validation/conservation/Allrun --quick)
+    COMMAND bash ${VALIDATION}/conservation/Allrun --quick)
+add_test(NAME case.Validation.oscillatingDrop
+    COMMAND bash ${VALIDATION}/oscillatingDrop/Allrun --quick)
+add_test(NAME case.Validation.convergence
+    COMMAND bash ${VALIDATION}/convergence/Allrun --quick)
 
 # interFoam (VOF) companion cases and the SPH-VOF cross-check (issue 5)
 foreach(caseTest CollisionCase VofPipeline)

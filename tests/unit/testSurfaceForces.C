@@ -1,6 +1,7 @@
 // Pairwise-force surface tension: calibration, conservation, potential
 #include "pairwiseForce.H"
 #include "sphSystem.H"
+#include "sphKernel.H"
 #include "testHelpers.H"
 #include "mathematicalConstants.H"
 #include <gtest/gtest.h>
@@ -64,8 +65,8 @@ TEST(pairwiseForce, latticeCalibrationApproachesKirkwoodBuff)
     scalar prevErr = GREAT;
     for (const scalar dx : {0.25, 0.125, 0.0625})
     {
-        scalar sigma1, e1;
-        pairwiseForce::latticeSums(R, dx, sigma1, e1);
+        scalar sigma1, e1, v1;
+        pairwiseForce::latticeSums(R, dx, sigma1, e1, v1);
         const scalar continuum = -(pi/(8*pow6(dx)))*I;
         const scalar err = mag(sigma1/continuum - 1);
         EXPECT_GT(sigma1, 0);
@@ -82,8 +83,9 @@ TEST(pairwiseForce, latticeSplitEnergyIsTwiceSigma)
     // A slab of the lattice, cut in two: the pair energy rises by
     // 2 sigma A (checked by direct summation over a finite block)
     const scalar dx = 1e-6, R = 2.6e-6;
-    scalar sigma1, e1;
-    pairwiseForce::latticeSums(R, dx, sigma1, e1);
+    scalar sigma1, e1, v1;
+    pairwiseForce::latticeSums(R, dx, sigma1, e1, v1);
+    EXPECT_LT(v1, 0);   // the lattice's attraction pulls inward
     const label n = 8, gap = 5;     // gap: planes of separation >= R
     auto energy = [&](const label shift)
     {
@@ -158,9 +160,19 @@ TEST(pairwiseForce, cloudConservesMomentumAndEnergy)
     }
     const scalar dx = std::cbrt(V/c.size());
     const scalar R = 2*1.3e-6;
-    scalar sigma1, e1;
-    pairwiseForce::latticeSums(R, dx, sigma1, e1);
+    scalar sigma1, e1, v1;
+    pairwiseForce::latticeSums(R, dx, sigma1, e1, v1);
     const scalar s = 0.0728/sigma1;
+    // The pressure offset -s v1 acts through the pressure gradient,
+    // - sum_j m_j 2 p_off/(rho_i rho_j) grad_i W_ij, with the solver's kernel
+    const scalar pOff = -s*v1;
+    autoPtr<sphKernel> kernel
+    (
+        sphKernel::New
+        (
+            sphTest::dictFromString("kernel cubicBSpline; hByDx 1.3;"), 1e-6
+        )
+    );
 
     scalar U = 0, maxErr = 0, fMax = 0;
     forAll(c.x, i)
@@ -173,6 +185,12 @@ TEST(pairwiseForce, cloudConservesMomentumAndEnergy)
             const scalar r = mag(rij);
             F += s*pairwiseForce::force1(r, R)*rij/r;
             U += 0.5*s*pairwiseForce::potential1(r, R);
+            if (sqr(r) < kernel->rSupport2())
+            {
+                scalar W, Fk;
+                kernel->WF(sqr(r), W, Fk);
+                F -= c.mass[i]*c.mass[j]*2*pOff/(c.rho[i]*c.rho[j])*Fk*rij;
+            }
         }
         const vector Fsph(c.mass[i]*(c.dUdt[i] - c2.dUdt[at[c.origId[i]]]));
         maxErr = max(maxErr, mag(Fsph - F));

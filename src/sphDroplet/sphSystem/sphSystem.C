@@ -132,12 +132,14 @@ void Foam::sphSystem::computeRates
         rhoPred = m*nd;
     }
 
+    surfaceTension_->prepare(cloud_, rhoPred, kernel);
+    const scalar pOffset = surfaceTension_->pressureOffset();
     scalarField& p = cloud_.p;
     scalarField& c = cloud_.c;
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        p[i] = eos_->p(rhoPred[i], ePred[i]);
+        p[i] = eos_->p(rhoPred[i], ePred[i]) + pOffset;
         c[i] = eos_->c(rhoPred[i], ePred[i]);
     }
 
@@ -586,7 +588,8 @@ Foam::tmp<Foam::scalarField> Foam::sphSystem::pressure() const
     scalarField& p = tp.ref();
     forAll(p, i)
     {
-        p[i] = eos_->p(cloud_.rho[i], cloud_.e[i]);
+        p[i] = eos_->p(cloud_.rho[i], cloud_.e[i])
+             + surfaceTension_->pressureOffset();
     }
     // The neighbour list is that of the current positions (rebuilt after
     // the drift of each step)

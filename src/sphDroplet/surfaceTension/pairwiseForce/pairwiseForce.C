@@ -22,7 +22,8 @@ Foam::surfaceTensions::pairwiseForce::pairwiseForce(const dictionary& dict)
     calibrated_(false),
     range_(0),
     strength_(0),
-    bulkEnergy_(0)
+    bulkEnergy_(0),
+    bulkVirial_(0)
 {
     sphTools::checkKeywords(dict, {"model", "sigma", "rangeByH"});
     sigma_ = readSigma(dict);
@@ -61,12 +62,14 @@ void Foam::surfaceTensions::pairwiseForce::latticeSums
     const scalar R,
     const scalar dx,
     scalar& sigma1,
-    scalar& e1
+    scalar& e1,
+    scalar& virial1
 )
 {
     const label nMax = label(std::ceil(R/dx)) + 1;
     sigma1 = 0;
     e1 = 0;
+    virial1 = 0;
     for (label a = -nMax; a <= nMax; ++a)
     {
         for (label b = -nMax; b <= nMax; ++b)
@@ -74,9 +77,10 @@ void Foam::surfaceTensions::pairwiseForce::latticeSums
             for (label c = -nMax; c <= nMax; ++c)
             {
                 if (a == 0 && b == 0 && c == 0) continue;
-                const scalar u =
-                    potential1(dx*std::sqrt(scalar(a*a + b*b + c*c)), R);
+                const scalar r = dx*std::sqrt(scalar(a*a + b*b + c*c));
+                const scalar u = potential1(r, R);
                 e1 += 0.5*u;
+                virial1 += r*force1(r, R)/(6*pow3(dx));
                 // Pairs across the plane between x = 0 and x = dx: a column
                 // holds a such pairs at separation a > 0
                 if (a > 0)
@@ -89,7 +93,7 @@ void Foam::surfaceTensions::pairwiseForce::latticeSums
 }
 
 
-void Foam::surfaceTensions::pairwiseForce::calibrate
+void Foam::surfaceTensions::pairwiseForce::prepare
 (
     const sphParticles& cloud,
     const scalarField& rho,
@@ -108,8 +112,8 @@ void Foam::surfaceTensions::pairwiseForce::calibrate
         V += cloud.mass[i]/rho[i];
     }
     const scalar dx = std::cbrt(V/cloud.size());
-    scalar sigma1, e1;
-    latticeSums(range_, dx, sigma1, e1);
+    scalar sigma1, e1, virial1;
+    latticeSums(range_, dx, sigma1, e1, virial1);
     if (sigma1 <= 0)
     {
         FatalErrorInFunction
@@ -118,11 +122,13 @@ void Foam::surfaceTensions::pairwiseForce::calibrate
     }
     strength_ = sigma_/sigma1;
     bulkEnergy_ = strength_*e1;
+    bulkVirial_ = strength_*virial1;
     calibrated_ = true;
     Info<< "pairwiseForce: range " << range_ << " m (" << range_/dx
         << " dx), strength s = " << strength_ << " N from sigma = "
-        << sigma_ << " N/m on the cubic lattice of dx = " << dx << " m"
-        << endl;
+        << sigma_ << " N/m on the cubic lattice of dx = " << dx << " m;"
+        << " bulk virial pressure " << bulkVirial_ << " Pa, offset "
+        << -bulkVirial_ << " Pa" << endl;
 }
 
 
@@ -135,7 +141,7 @@ void Foam::surfaceTensions::pairwiseForce::addAcceleration
     vectorField& dUdt
 ) const
 {
-    calibrate(cloud, rho, kernel);
+    prepare(cloud, rho, kernel);
     const scalar R = range_;
     const scalar s = strength_;
     vectorField a(cloud.size(), Zero);
@@ -191,7 +197,7 @@ void Foam::surfaceTensions::pairwiseForce::addPressure
     scalarField& p
 ) const
 {
-    calibrate(cloud, rho, kernel);
+    prepare(cloud, rho, kernel);
     const scalar R = range_;
     scalarField w(cloud.size(), Zero);
     neighbours.forEachNeighbour

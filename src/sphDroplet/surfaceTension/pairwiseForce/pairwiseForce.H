@@ -32,7 +32,12 @@ Description
 
     The force adds a virial pressure p_v,i = rho_i/(6 m_i) sum_j r_ij . F_ij
     to the mechanical pressure; addPressure() adds it, so a drop's centre
-    pressure is compared with 2 sigma/R as the total of the two.
+    pressure is compared with 2 sigma/R as the total of the two. In the bulk
+    of the lattice the attraction gives p_v0 = s/(6 dx^3) sum_n r_n F(r_n)
+    < 0, which would compress the liquid until the equation of state
+    balances it (and the spacing the calibration assumed would be lost);
+    the model adds -p_v0 to the equation of state's pressure
+    (pressureOffset()), so the bulk stays at rho0.
 
     \verbatim
         surfaceTension
@@ -70,10 +75,8 @@ class pairwiseForce
     mutable scalar range_;
     mutable scalar strength_;
     mutable scalar bulkEnergy_;
+    mutable scalar bulkVirial_;
 
-    //- Calibrate on the cubic lattice of the cloud's spacing
-    void calibrate(const sphParticles& cloud, const scalarField& rho,
-        const sphKernel& kernel) const;
 
 
 public:
@@ -82,14 +85,16 @@ public:
 
     explicit pairwiseForce(const dictionary& dict);
 
-    //- Lattice sums for s = 1: the surface energy per area sigma1 and the
-    //  bulk energy per particle e1, for range R and spacing dx
+    //- Lattice sums for s = 1: the surface energy per area sigma1, the
+    //  bulk energy per particle e1 and the bulk virial pressure virial1,
+    //  for range R and spacing dx
     static void latticeSums
     (
         const scalar R,
         const scalar dx,
         scalar& sigma1,
-        scalar& e1
+        scalar& e1,
+        scalar& virial1
     );
 
     //- The force magnitude and the potential for s = 1
@@ -100,6 +105,19 @@ public:
     scalar strength() const
     {
         return strength_;
+    }
+
+    //- Calibrate on the cubic lattice of the cloud's spacing (once)
+    virtual void prepare
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const sphKernel& kernel
+    ) const;
+
+    virtual scalar pressureOffset() const
+    {
+        return -bulkVirial_;
     }
 
     virtual label nLoops() const

@@ -73,6 +73,22 @@ public:
         return sigma_;
     }
 
+    //- Prepare for the rates of the cloud (a model that calibrates on the
+    //  cloud does it here, before the pressures are evaluated)
+    virtual void prepare
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const sphKernel& kernel
+    ) const
+    {}
+
+    //- Constant added to the equation of state's pressure [Pa]
+    virtual scalar pressureOffset() const
+    {
+        return 0;
+    }
+
     //- Neighbour loops of addAcceleration (for pair counts)
     virtual label nLoops() const = 0;
 
