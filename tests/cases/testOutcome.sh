@@ -1,6 +1,7 @@
 #!/bin/bash
 # The collision-analysis function objects on the reduced headOnCoalescence
-# case (250 particles per drop, the paper's EOS, to 10 us):
+# case in the paper's formulation (250 particles per drop, the paper's
+# Mie-Grueneisen EOS, alpha 0.1, no surface force, to 10 us):
 #  - the outcome summary has every entry and foamDictionary reads it;
 #  - mirror symmetry: two equal drops on mirror-image lattices, head-on,
 #    keep every particle on its own side of the contact plane (mixing index
@@ -13,6 +14,19 @@ tutorial="$testsDir/../tutorials/sphDropletFoam/headOnCoalescence"
 dir=$(newCase outcomeHeadOn "$tutorial") || exit 1
 foamDictionary "$dir/constant/dropletProperties" -entry particlesPerDrop -set 250 > /dev/null
 foamDictionary "$dir/system/controlDict" -entry writeInterval -set 5e-06 > /dev/null
+foamDictionary "$dir/system/controlDict" -entry endTime -set 1e-05 > /dev/null
+# The paper's formulation: no surface force, sigma is measured
+p="$dir/constant/sphProperties"
+foamDictionary "$p" -entry surfaceTension -remove > /dev/null
+foamDictionary "$p" -entry viscosity -remove > /dev/null
+foamDictionary "$p" -entry artificialViscosity/alpha -set 0.1 > /dev/null
+foamDictionary "$p" -entry equationOfState/model -set MieGruneisen > /dev/null
+foamDictionary "$p" -entry equationOfState/c0 -remove > /dev/null
+foamDictionary "$p" -entry equationOfState/gamma -remove > /dev/null
+for kv in A1=2.2e9 A2=9.54e9 A3=1.46e10 C1=2.2e9 C2=0
+do
+    foamDictionary "$p" -entry equationOfState/${kv%=*} -add ${kv#*=} > /dev/null
+done
 for fo in collisionOutcome laplacePressure dropShape regionVelocity
 do
     foamDictionary "$dir/system/controlDict" -entry functions/$fo/executeInterval -set 50 > /dev/null
