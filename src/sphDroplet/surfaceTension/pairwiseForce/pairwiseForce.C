@@ -15,6 +15,28 @@ namespace surfaceTensions
 using Foam::constant::mathematical::pi;
 
 
+template<class F>
+Foam::scalarField Foam::surfaceTensions::pairwiseForce::pairSum
+(
+    const sphParticles& cloud,
+    const cellLinkedList& neighbours,
+    const F& f
+) const
+{
+    scalarField sums(cloud.size(), Zero);
+    neighbours.forEachNeighbour
+    (
+        cloud.x,
+        sqr(range_),
+        [&](const label i, const label, const vector&, const scalar r2)
+        {
+            sums[i] += f(std::sqrt(r2));
+        }
+    );
+    return sums;
+}
+
+
 Foam::surfaceTensions::pairwiseForce::pairwiseForce(const dictionary& dict)
 :
     surfaceTension(dict),
@@ -174,17 +196,11 @@ Foam::scalar Foam::surfaceTensions::pairwiseForce::surfaceEnergy
         return 0;
     }
     const scalar R = range_;
-    scalarField u(cloud.size(), Zero);
-    neighbours.forEachNeighbour
+    const scalarField u
     (
-        cloud.x,
-        sqr(R),
-        [&](const label i, const label, const vector&, const scalar r2)
-        {
-            u[i] += 0.5*potential1(std::sqrt(r2), R);
-        }
+        pairSum(cloud, neighbours, [R](scalar r){ return potential1(r, R); })
     );
-    return strength_*sum(u) - cloud.size()*bulkEnergy_;
+    return 0.5*strength_*sum(u) - cloud.size()*bulkEnergy_;
 }
 
 
@@ -199,16 +215,9 @@ void Foam::surfaceTensions::pairwiseForce::addPressure
 {
     prepare(cloud, rho, kernel);
     const scalar R = range_;
-    scalarField w(cloud.size(), Zero);
-    neighbours.forEachNeighbour
+    const scalarField w
     (
-        cloud.x,
-        sqr(R),
-        [&](const label i, const label, const vector&, const scalar r2)
-        {
-            const scalar r = std::sqrt(r2);
-            w[i] += r*force1(r, R);
-        }
+        pairSum(cloud, neighbours, [R](scalar r){ return r*force1(r, R); })
     );
     forAll(p, i)
     {

@@ -79,6 +79,16 @@ class pairwiseForce
 
 
 
+    //- For each particle, the sum of f(r_ij) over its neighbours in range
+    template<class F>
+    scalarField pairSum
+    (
+        const sphParticles& cloud,
+        const cellLinkedList& neighbours,
+        const F& f
+    ) const;
+
+
 public:
 
     TypeName("pairwiseForce");
