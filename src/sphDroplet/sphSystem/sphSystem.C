@@ -37,9 +37,6 @@ Foam::sphSystem::sphSystem
     viscosity_(viscosityModel::New(sphDict)),
     treatment_(densityTreatmentNames.get("densityTreatment", sphDict)),
     xsphEpsilon_(0),
-    alpha_(viscosity_->alpha()),
-    beta_(viscosity_->beta()),
-    mu_(viscosity_->mu()),
     internalEnergy_(sphDict.get<bool>("internalEnergy")),
     neighbours_(kernel_->rSupport()),
     domain_(domain),
@@ -110,7 +107,7 @@ void Foam::sphSystem::computeRates
     const scalar r2Max = kernel.rSupport2();
     const scalar W0 = kernel.Wtab(0);
     const bool continuity = (treatment_ == densityTreatment::continuity);
-    const bool viscous = (alpha_ > 0 || beta_ > 0);
+    const bool viscous = (viscosity_->alpha() > 0 || viscosity_->beta() > 0);
 
     const vectorField& x = cloud_.x;
     const scalarField& m = cloud_.mass;
@@ -133,13 +130,12 @@ void Foam::sphSystem::computeRates
     }
 
     surfaceTension_->prepare(cloud_, rhoPred, kernel);
-    const scalar pOffset = surfaceTension_->pressureOffset();
     scalarField& p = cloud_.p;
     scalarField& c = cloud_.c;
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        p[i] = eos_->p(rhoPred[i], ePred[i]) + pOffset;
+        p[i] = eosPressure(rhoPred[i], ePred[i]);
         c[i] = eos_->c(rhoPred[i], ePred[i]);
     }
 
@@ -218,8 +214,9 @@ void Foam::sphSystem::forceLoop
     const scalar h = kernel.h();
     const scalar eta2 = 0.01*h*h;
     const scalar halfEps = 0.5*xsphEpsilon_;
-    const scalar alpha = alpha_;
-    const scalar beta = beta_;
+    const scalar alpha = viscosity_->alpha();
+    const scalar beta = viscosity_->beta();
+    const scalar mu = viscosity_->mu();
     const scalar W0 = kernel.Wtab(0);
 
     const scalarField& p = cloud_.p;
@@ -380,7 +377,7 @@ void Foam::sphSystem::forceLoop
         kernel.rSupport2(),
         gatherRates
         {
-            pdp, kernel, h, eta2, halfEps, alpha, beta, 2*mu_, W0,
+            pdp, kernel, h, eta2, halfEps, alpha, beta, 2*mu, W0,
             dUdt, drhodt, dedt, dxXSPH, nd, nNeigh
         }
     );
@@ -542,6 +539,7 @@ void Foam::sphSystem::evolve(const scalar dt)
 Foam::scalar Foam::sphSystem::stableDeltaT(const scalar maxCo) const
 {
     const scalar h = kernel_->h();
+    const scalar alpha = viscosity_->alpha();
     scalar sigMax = SMALL;
     scalar aMax2 = 0;
     const label n = cloud_.size();
@@ -553,7 +551,7 @@ Foam::scalar Foam::sphSystem::stableDeltaT(const scalar maxCo) const
         // Sound speed of the current state, not the cached prediction, so
         // that a restart takes the same step
         const scalar ci = eos_->c(cloud_.rho[i], cloud_.e[i]);
-        sigMax = max(sigMax, ci*(1 + 0.6*alpha_) + mag(cloud_.U[i]));
+        sigMax = max(sigMax, ci*(1 + 0.6*alpha) + mag(cloud_.U[i]));
         aMax2 = max(aMax2, magSqr(cloud_.dUdt[i]));
     }
 
@@ -574,9 +572,10 @@ Foam::scalar Foam::sphSystem::stableDeltaT(const scalar maxCo) const
             0.25*sqrt(rho0*pow3(h)/(2*constant::mathematical::pi*sigma))
         );
     }
-    if (mu_ > 0)
+    const scalar mu = viscosity_->mu();
+    if (mu > 0)
     {
-        dt = min(dt, 0.125*sqr(h)*rho0/mu_);
+        dt = min(dt, 0.125*sqr(h)*rho0/mu);
     }
     return dt;
 }
@@ -588,8 +587,7 @@ Foam::tmp<Foam::scalarField> Foam::sphSystem::pressure() const
     scalarField& p = tp.ref();
     forAll(p, i)
     {
-        p[i] = eos_->p(cloud_.rho[i], cloud_.e[i])
-             + surfaceTension_->pressureOffset();
+        p[i] = eosPressure(cloud_.rho[i], cloud_.e[i]);
     }
     // The neighbour list is that of the current positions (rebuilt after
     // the drift of each step)

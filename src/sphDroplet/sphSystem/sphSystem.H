@@ -98,11 +98,6 @@ private:
         //- Options
         densityTreatment treatment_;
         scalar xsphEpsilon_;
-        scalar alpha_;
-        scalar beta_;
-
-        //- Laminar (Morris et al. 1997) dynamic viscosity [Pa s], 0: none
-        scalar mu_;
 
         bool internalEnergy_;
 
@@ -131,6 +126,13 @@ private:
 
         //- Bin and sort the cloud by cell
         void updateNeighbours();
+
+        //- Pressure of the equation of state plus the surface-tension
+        //  model's constant offset
+        scalar eosPressure(const scalar rho, const scalar e) const
+        {
+            return eos_->p(rho, e) + surfaceTension_->pressureOffset();
+        }
 
         //- Rates from the given velocity, density and energy at the
         //  current positions; for numberDensity rhoPred is replaced by the
@@ -257,20 +259,20 @@ public:
         //- Monaghan's linear artificial viscosity coefficient
         scalar alpha() const
         {
-            return alpha_;
-        }
-
-        //- Kinematic viscosity equivalent to the artificial viscosity in 3D,
-        //  nu = alpha c0 h/10 (Monaghan 2005)
-        scalar artificialNu() const
-        {
-            return alpha_*eos_->c0()*kernel_->h()/10;
+            return viscosity_->alpha();
         }
 
         //- Laminar dynamic viscosity [Pa s] (0 without)
         scalar mu() const
         {
-            return mu_;
+            return viscosity_->mu();
+        }
+
+        //- The laminar viscosity plus the equivalent of the artificial one
+        //  in 3D, rho0 alpha c0 h/10 (Monaghan 2005) [Pa s]
+        scalar effectiveMu() const
+        {
+            return viscosity_->effectiveMu(eos_->rho0(), eos_->c0(), kernel_->h());
         }
 
         //- Surface tension of the surface-tension model [N/m] (0 without)

@@ -183,8 +183,7 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
     // We and Oh with the model's sigma if it has one, else the measured one
     const scalar sigmaModel = sph.sigma();
     const scalar sigmaWe = sigmaModel > 0 ? sigmaModel : sigma;
-    // The laminar viscosity plus the equivalent of the artificial one
-    const scalar mu = sph.mu() + rho0*sph.artificialNu();
+    const scalar mu = sph.effectiveMu();
 
     // -1 marks a number that the run cannot define (no positive Laplace
     // pressure, or no viscosity)
