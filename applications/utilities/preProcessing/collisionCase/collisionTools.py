@@ -389,14 +389,6 @@ def classify_history(times, nMajor, nSat, B, reflexiveMaxB=0.3):
     return "coalescence"
 
 
-def count_regions(volumes, smallDropVolume, minCells=None, cells=None):
-    major = volumes >= SATELLITE_FRACTION*smallDropVolume
-    sat = ~major
-    if minCells is not None and cells is not None:
-        sat &= cells >= minCells
-    return int(major.sum()), int(sat.sum())
-
-
 # ---------------------------------------------------------------------------
 # Connectivity
 # ---------------------------------------------------------------------------
@@ -473,6 +465,24 @@ def time_dirs(case):
     return sorted(out)
 
 
+
+def major_and_satellites(vol, nMembers, Ds):
+    """Masks of the major drops (>= SATELLITE_FRACTION of the smaller
+    drop's volume) and the satellites (smaller, of >= 2 cells/particles),
+    the same test in both methods"""
+    major = vol >= SATELLITE_FRACTION*math.pi/6*Ds**3
+    return major, (~major) & (nMembers >= 2)
+
+
+def extents(res, c, r, pad):
+    """Axial extent (along x) and radial extent (twice the largest distance
+    r from the axis) of the points c, each plus one cell or spacing pad"""
+    if len(c):
+        res["axial"] = float(c[:, 0].max() - c[:, 0].min() + pad)
+        res["radial"] = float(2*r.max() + pad)
+    else:
+        res["axial"] = res["radial"] = 0.0
+
 class VofCase:
     """Reads an interFoam case written by collisionCase (ascii): mesh
     connectivity, cell centres and volumes (postProcess writeCellCentres,
@@ -522,9 +532,7 @@ class VofCase:
             mult = np.where(onPlane, 1, 2)
         else:
             mult = np.ones(nComp, dtype=int)
-        vSmall = math.pi/6*coll.Ds**3
-        major = vol >= SATELLITE_FRACTION*vSmall
-        sat = (~major) & (cells >= 2)
+        major, sat = major_and_satellites(vol, cells, coll.Ds)
         res["nMajor"] = int(np.sum(mult[major]))
         res["nSatellites"] = int(np.sum(mult[sat]))
         res["regionVolumes"] = sorted(vol.tolist(), reverse=True)
@@ -542,10 +550,9 @@ class VofCase:
                 w = (a*self.V)[idx][keep]
                 yc = float(np.sum(w*c[:, 1])/np.sum(w))
                 r = np.hypot(c[:, 1] - yc, c[:, 2])
-            res["axial"] = float(c[:, 0].max() - c[:, 0].min() + self.h)
-            res["radial"] = float(2*r.max() + self.h)
+            extents(res, c, r, self.h)
         else:
-            res["axial"] = res["radial"] = 0.0
+            extents(res, np.zeros((0, 3)), None, self.h)
         return res
 
     def history(self):
@@ -640,9 +647,7 @@ class SphCase:
         nComp = int(comp.max()) + 1 if len(x) else 0
         cnt = np.bincount(comp, minlength=nComp)
         vol = cnt*self.particleVolume
-        vSmall = math.pi/6*coll.Ds**3
-        major = vol >= SATELLITE_FRACTION*vSmall
-        sat = (~major) & (cnt >= 2)
+        major, sat = major_and_satellites(vol, cnt, coll.Ds)
         res["nMajor"] = int(major.sum())
         res["nSatellites"] = int(sat.sum())
         res["nStrays"] = int(((~major) & (cnt < 2)).sum())
@@ -650,15 +655,13 @@ class SphCase:
         res["liquidVolume"] = float(len(x)*self.particleVolume)
         keep = major[comp] if len(x) else np.zeros(0, bool)
         c = x[keep]
+        r = None
         if len(c):
             # the axis (parallel to x) through the centroid of the major
             # drops: particles that left the mesh can shift the rest
             yc, zc = c[:, 1].mean(), c[:, 2].mean()
             r = np.hypot(c[:, 1] - yc, c[:, 2] - zc)
-            res["axial"] = float(c[:, 0].max() - c[:, 0].min() + self.dx)
-            res["radial"] = float(2*r.max() + self.dx)
-        else:
-            res["axial"] = res["radial"] = 0.0
+        extents(res, c, r, self.dx)
         return res
 
     def history(self):
