@@ -1,6 +1,7 @@
 // Kernel normalisation (eq. 2), derivative and the interpolation table
 #include "sphKernel.H"
 #include "mathematicalConstants.H"
+#include "vector.H"
 #include <gtest/gtest.h>
 
 using namespace Foam;
@@ -106,6 +107,56 @@ TEST_P(kernelTest, latticeSumIsNearOne)
         s += W->W(dx*Foam::sqrt(scalar(i*i + j*j + k*k)))*pow3(dx);
     }
     EXPECT_NEAR(s, 1.0, 0.01) << GetParam();
+}
+
+
+TEST_P(kernelTest, halfSpaceDepthInvertsTheHalfSpaceColour)
+{
+    // Colour at height -d of the half space z < 0, by direct quadrature:
+    // the sphere of radius r meets it in the area 2 pi r (r + d), |d| < r
+    const scalar h = 2e-6;
+    autoPtr<sphKernel> W(sphKernel::New(GetParam(), h, dictionary()));
+    const scalar pi = constant::mathematical::pi;
+    for (const scalar d : {-1.5*h, -0.4*h, 0.0, 0.3*h, 0.9*h, 1.6*h})
+    {
+        const scalar C = radialIntegral
+        (
+            [&](scalar r)
+            {
+                const scalar a = (r > 0) ? min(max(d, -r), r)/r : 0;
+                return W->W(r)*0.5*(1 + a);
+            },
+            W->rSupport()
+        );
+        EXPECT_NEAR(W->halfSpaceDepth(C), d, 1e-4*h) << GetParam() << " d = " << d;
+    }
+    EXPECT_EQ(W->halfSpaceDepth(0.5), 0);
+    EXPECT_EQ(W->halfSpaceDepth(1.01), W->rSupport());
+    EXPECT_EQ(W->halfSpaceDepth(-0.01), -W->rSupport());
+}
+
+
+TEST_P(kernelTest, halfSpaceDepthOfLatticeLayers)
+{
+    // The outer layer of a cubic lattice filling z < 0 in cells of dx lies
+    // at the depth dx/2: its colour gives that depth to 0.1 dx. (Deeper
+    // layers have colours within the lattice sum's 1% of 1, where the
+    // depth is ill-determined; csf weights them by their small |grad c|.)
+    const scalar dx = 1e-6;
+    autoPtr<sphKernel> W(sphKernel::New(GetParam(), 1.3*dx, dictionary()));
+    for (label k = 0; k < 1; ++k)
+    {
+        const scalar depth = (k + 0.5)*dx;
+        scalar C = 0;
+        for (label i = -4; i <= 4; ++i)
+        for (label j = -4; j <= 4; ++j)
+        for (label l = 0; l <= 6; ++l)
+        {
+            const vector r(i*dx, j*dx, (l + 0.5)*dx - depth);
+            C += W->W(mag(r))*pow3(dx);
+        }
+        EXPECT_NEAR(W->halfSpaceDepth(C), depth, 0.1*dx) << GetParam() << " layer " << k;
+    }
 }
 
 

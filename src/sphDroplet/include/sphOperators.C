@@ -22,3 +22,25 @@ Foam::vectorField Foam::sphTools::colourGradient
     );
     return g;
 }
+
+
+Foam::scalarField Foam::sphTools::colour
+(
+    const vectorField& x,
+    const scalarField& V,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel
+)
+{
+    scalarField c(V*kernel.Wtab(0));
+    neighbours.forEachNeighbour
+    (
+        x,
+        kernel.rSupport2(),
+        [&](const label i, const label j, const vector&, const scalar r2)
+        {
+            c[i] += V[j]*kernel.Wtab(r2);
+        }
+    );
+    return c;
+}

@@ -32,6 +32,16 @@ vectorField colourGradient
     const sphKernel& kernel
 );
 
+//- Colour sum_j V_j W_ij, the particle itself included: about 1 inside,
+//  falling to about 1/2 at a free surface
+scalarField colour
+(
+    const vectorField& x,
+    const scalarField& V,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel
+);
+
 } // End namespace sphTools
 } // End namespace Foam
 

@@ -57,11 +57,18 @@ class sphKernel
         scalar rSupport2_;
         scalar tableScale_;
 
+        //- Colour of a half space at depths 0, dz, ... rSupport below its
+        //  surface: 1/2 plus the integral of the kernel's 1D marginal
+        scalarList halfSpaceColour_;
+
 
 protected:
 
     //- Build the tables from the analytic W and dWdr
     void buildTable();
+
+    //- Build halfSpaceColour_ from the analytic W
+    void buildHalfSpaceTable();
 
 
 public:
@@ -157,6 +164,11 @@ public:
         {
             return rSupport2_;
         }
+
+        //- Depth below the flat surface of a uniformly filled half space
+        //  at which the kernel sum of the filled volume (the colour) is C:
+        //  0 at C = 1/2, negative outside, capped at the support radius
+        scalar halfSpaceDepth(const scalar C) const;
 };
 
 } // End namespace Foam

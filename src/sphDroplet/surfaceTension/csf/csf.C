@@ -17,9 +17,14 @@ Foam::surfaceTensions::csf::csf(const dictionary& dict)
 :
     surfaceTension(dict),
     threshold_(dict.getOrDefault<scalar>("threshold", 0.1)),
-    freeSurfaceFactor_(dict.getOrDefault<scalar>("freeSurfaceFactor", 2))
+    freeSurfaceFactor_(dict.getOrDefault<scalar>("freeSurfaceFactor", 2)),
+    depthCorrection_(dict.getOrDefault<bool>("depthCorrection", false))
 {
-    sphTools::checkKeywords(dict, {"model", "sigma", "threshold", "freeSurfaceFactor"});
+    sphTools::checkKeywords
+    (
+        dict,
+        {"model", "sigma", "threshold", "freeSurfaceFactor", "depthCorrection"}
+    );
     sigma_ = readSigma(dict);
 }
 
@@ -82,11 +87,23 @@ void Foam::surfaceTensions::csf::addAcceleration
         }
     );
 
+    const scalarField c
+    (
+        depthCorrection_
+      ? sphTools::colour(cloud.x, V, neighbours, kernel)
+      : scalarField()
+    );
+
     forAll(dUdt, i)
     {
         if (valid[i] && wSum[i] > 0)
         {
-            const scalar kappa = divN[i]/wSum[i];
+            scalar kappa = divN[i]/wSum[i];
+            if (depthCorrection_)
+            {
+                const scalar d = kernel.halfSpaceDepth(c[i]);
+                kappa /= max(1 + 0.5*kappa*d, 0.5);
+            }
             dUdt[i] -= freeSurfaceFactor_*sigma_*kappa/rho[i]*nrm[i];
         }
     }

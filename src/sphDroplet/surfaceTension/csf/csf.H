@@ -15,8 +15,18 @@ Description
     Across the particles of a free surface the colour falls from 1 to about
     1/2 only (the vacuum half of the smoothed interface holds no particles),
     so n integrates to 1/2; f = 2 (freeSurfaceFactor) restores the Laplace
-    jump sigma kappa. Measured on staticDrop (validation). It is not a pair force: momentum is conserved to the accuracy
-    of the normals, not to round-off.
+    jump sigma kappa. Measured on staticDrop (validation). It is not a pair
+    force: momentum is conserved to the accuracy of the normals, not to
+    round-off.
+
+    kappa is the curvature of the colour's level set through the particle,
+    which lies a depth d inside the surface: 2/(R - d) on a sphere, a bias
+    of about dx/R. With depthCorrection the curvature is carried out to the
+    surface, kappa_s = kappa/(1 + kappa d/2) (parallel surfaces of a sphere),
+    d from the particle's colour c_i = sum_j V_j W_ij as the depth at which
+    a filled half space has that colour (sphKernel::halfSpaceDepth). The
+    factor 1 + kappa d/2 is kept above 1/2, so concave necks are not
+    over-corrected.
 
     \verbatim
         surfaceTension
@@ -26,6 +36,7 @@ Description
             threshold   0.1;        // optional: |n| h below which a particle
                                     // is interior
             freeSurfaceFactor 2;    // optional
+            depthCorrection false;  // optional: curvature at the surface
         }
     \endverbatim
 
@@ -52,6 +63,9 @@ class csf
     //  |n| integrates to 1/2 across them: the force is scaled by 2
     scalar freeSurfaceFactor_;
 
+    //- Carry the curvature from the particle's depth out to the surface
+    bool depthCorrection_;
+
 public:
 
     TypeName("csf");
@@ -60,7 +74,7 @@ public:
 
     virtual label nLoops() const
     {
-        return 2;
+        return depthCorrection_ ? 3 : 2;
     }
 
     virtual void addAcceleration
