@@ -22,22 +22,43 @@ std::string shiftingText(const std::string& shifting)
         + shifting;
 }
 
-// Position of the particle of original index id after one step
-vector afterStep(sphParticles cloud, const label id, const std::string& text)
+// Position and velocity of the particle of original index id after a step
+std::pair<vector, vector> stateAfterStep
+(
+    sphParticles cloud,
+    const label id,
+    const std::string& text,
+    const scalar dt = 1e-9
+)
 {
     sphSystem sph
     (
         sphTest::dictFromString(text), std::move(cloud), 1e-6, bigBox
     );
     sph.start();
-    sph.evolve(1e-9);
+    sph.evolve(dt);
     const label i = sphTest::byOrigId(sph.cloud(), id);
     if (i < 0)
     {
         ADD_FAILURE() << "particle " << id << " lost";
-        return Zero;
+        return {Zero, Zero};
     }
-    return sph.cloud().x[i];
+    return {sph.cloud().x[i], sph.cloud().U[i]};
+}
+
+vector afterStep(const sphParticles& cloud, const label id, const std::string& text)
+{
+    return stateAfterStep(cloud, id, text).first;
+}
+
+// Index of the particle at p
+label particleAt(const sphParticles& cloud, const vector& p, const scalar dx)
+{
+    forAll(cloud.x, i)
+    {
+        if (mag(cloud.x[i] - p) < 1e-3*dx) return i;
+    }
+    return -1;
 }
 
 } // End anonymous namespace
@@ -51,16 +72,8 @@ TEST(particleShifting, displacedParticleMovesBackInTheBulkNotAtTheSurface)
     sphParticles cloud(sphParticles::cube(n, dx, 1000));
 
     // The centre particle and the centre of the top face, moved along x
-    auto at = [&](const vector& p)
-    {
-        forAll(cloud.x, i)
-        {
-            if (mag(cloud.x[i] - p) < 1e-3*dx) return i;
-        }
-        return label(-1);
-    };
-    const label centre = at(vector(4*dx, 4*dx, 4*dx));
-    const label top = at(vector(4*dx, 4*dx, 8*dx));
+    const label centre = particleAt(cloud, vector(4*dx, 4*dx, 4*dx), dx);
+    const label top = particleAt(cloud, vector(4*dx, 4*dx, 8*dx), dx);
     ASSERT_GE(centre, 0);
     ASSERT_GE(top, 0);
     const vector siteC(cloud.x[centre]), siteT(cloud.x[top]);
@@ -77,6 +90,48 @@ TEST(particleShifting, displacedParticleMovesBackInTheBulkNotAtTheSurface)
     // Without the sub-dictionary nothing moves
     const vector xOff(afterStep(cloud, centre, shiftingText("")));
     EXPECT_EQ(xOff, siteC + vector(0.2*dx, 0, 0));
+}
+
+
+TEST(particleShifting, fieldCorrectionCarriesALinearVelocityField)
+{
+    // A shear U_x = s y; the centre particle displaced along y shifts back
+    // by dy and, corrected, takes the velocity s y of its new position
+    const label n = 9;
+    const scalar dx = 1e-6, s = 1e3;
+    sphParticles cloud(sphParticles::cube(n, dx, 1000));
+    const label centre = particleAt(cloud, vector(4*dx, 4*dx, 4*dx), dx);
+    ASSERT_GE(centre, 0);
+    cloud.x[centre].y() += 0.2*dx;
+    forAll(cloud.U, i)
+    {
+        cloud.U[i] = vector(s*cloud.x[i].y(), 0, 0);
+    }
+    const vector U0(cloud.U[centre]);
+
+    // A step short enough for the drift to be negligible beside the shift
+    const std::string base(" viscosity { model none; }");
+    const auto on = stateAfterStep
+    (
+        cloud, centre,
+        shiftingText(base + " particleShifting { coefficient 0.05; }"), 1e-15
+    );
+    const auto off = stateAfterStep
+    (
+        cloud, centre,
+        shiftingText
+        (
+            base + " particleShifting { coefficient 0.05; fieldCorrection false; }"
+        ),
+        1e-15
+    );
+    const scalar dy = on.first.y() - (4 + 0.2)*dx;
+    ASSERT_LT(dy, -1e-3*dx);
+    EXPECT_EQ(on.first, off.first);                     // the same shift
+    EXPECT_NEAR(off.second.x(), U0.x(), 1e-9*mag(s*dy)); // carried unchanged
+    // Corrected by s dy to the lattice's gradient accuracy (1%)
+    EXPECT_NEAR(on.second.x() - U0.x(), s*dy, 0.02*mag(s*dy));
+    EXPECT_NEAR(on.second.y(), 0, 1e-9*mag(s*dy));
 }
 
 

@@ -16,9 +16,12 @@ Description
     It keeps the arrangement isotropic: without it a drop cut from the
     cubic lattice remembers that lattice as an elastic rest state, and the
     disordered surface lets the csf surface force feed capillary modes
-    (validation/oscillatingDrop). Velocities, densities and energies are
-    carried unchanged (no Taylor correction: the shifts are small), so
-    momentum is conserved and energy is not exactly.
+    (validation/oscillatingDrop). With fieldCorrection (the default) the
+    velocity, density and internal energy move with the particle to first
+    order, f_i += dx_i . grad f_i (Lind et al.), grad f from the positions
+    before the shift: a particle that carried its velocity unchanged would
+    diffuse the velocity field, a numerical viscosity that grows with A.
+    Neither form conserves momentum and energy exactly.
 
     The shift of a step is A h^2 |grad C|, about 0.05 A h for a disordered
     interior; the neighbour list of the step is kept (pairs that move into
@@ -29,6 +32,7 @@ Description
         {
             coefficient          0.05;   // A
             freeSurfaceThreshold 0.1;    // optional, |grad C| h
+            fieldCorrection      true;   // optional
         }
     \endverbatim
 
@@ -58,6 +62,9 @@ class particleShifting
     //- |grad C| h above which a particle is at the free surface
     scalar threshold_;
 
+    //- Carry U, rho and e to the shifted position (Taylor, first order)
+    bool fieldCorrection_;
+
 public:
 
     //- From the optional particleShifting sub-dictionary of sphDict
@@ -66,6 +73,12 @@ public:
     bool active() const
     {
         return coefficient_ > 0;
+    }
+
+    //- Pair loops of a shift
+    label nLoops() const
+    {
+        return fieldCorrection_ ? 2 : 1;
     }
 
     //- Shift the particles of the cloud, sorted by the neighbour list

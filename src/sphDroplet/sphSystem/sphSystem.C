@@ -518,7 +518,7 @@ void Foam::sphSystem::evolve(const scalar dt)
     if (shifting_.active())
     {
         shifting_.shift(cloud_, neighbours_, *kernel_);
-        nPairs_ += lastLoopPairs_;
+        nPairs_ += shifting_.nLoops()*lastLoopPairs_;
     }
 
     // Predicted end-of-step state for the new rates
