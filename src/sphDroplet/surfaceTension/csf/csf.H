@@ -26,7 +26,10 @@ Description
     d from the particle's colour c_i = sum_j V_j W_ij as the depth at which
     a filled half space has that colour (sphKernel::halfSpaceDepth). The
     factor 1 + kappa d/2 is kept above 1/2, so concave necks are not
-    over-corrected.
+    over-corrected. With particle shifting it gives the Laplace pressure
+    within 0.5% at R/dx 10 and the Rayleigh period within 3% at R/dx 8-10
+    (validation/README.md); off by default, so the collision tutorials keep
+    the outcomes they were measured with.
 
     \verbatim
         surfaceTension
