@@ -19,9 +19,10 @@ Description
     (validation/oscillatingDrop). With fieldCorrection (the default) the
     velocity, density and internal energy move with the particle to first
     order, f_i += dx_i . grad f_i (Lind et al.), grad f from the positions
-    before the shift: a particle that carried its velocity unchanged would
-    diffuse the velocity field, a numerical viscosity that grows with A.
-    Neither form conserves momentum and energy exactly.
+    before the shift (a particle that carries its velocity unchanged
+    diffuses the velocity field; on oscillatingDrop the correction changes
+    the damping by about 1%, so the damping's growth with A has another
+    cause). Neither form conserves momentum and energy exactly.
 
     The shift of a step is A h^2 |grad C|, about 0.05 A h for a disordered
     interior; the neighbour list of the step is kept (pairs that move into
