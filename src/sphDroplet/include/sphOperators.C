@@ -1,14 +1,18 @@
 #include "sphOperators.H"
 
-Foam::vectorField Foam::sphTools::colourGradient
+void Foam::sphTools::colourAndGradient
 (
     const vectorField& x,
     const scalarField& V,
     const cellLinkedList& neighbours,
-    const sphKernel& kernel
+    const sphKernel& kernel,
+    scalarField& c,
+    vectorField& gradC
 )
 {
-    vectorField g(x.size(), Zero);
+    c = V*kernel.Wtab(0);
+    gradC.setSize(x.size());
+    gradC = Zero;
     neighbours.forEachNeighbour
     (
         x,
@@ -17,14 +21,14 @@ Foam::vectorField Foam::sphTools::colourGradient
         {
             scalar W, F;
             kernel.WF(r2, W, F);
-            g[i] += V[j]*F*rij;
+            c[i] += V[j]*W;
+            gradC[i] += V[j]*F*rij;
         }
     );
-    return g;
 }
 
 
-Foam::scalarField Foam::sphTools::colour
+Foam::vectorField Foam::sphTools::colourGradient
 (
     const vectorField& x,
     const scalarField& V,
@@ -32,15 +36,8 @@ Foam::scalarField Foam::sphTools::colour
     const sphKernel& kernel
 )
 {
-    scalarField c(V*kernel.Wtab(0));
-    neighbours.forEachNeighbour
-    (
-        x,
-        kernel.rSupport2(),
-        [&](const label i, const label j, const vector&, const scalar r2)
-        {
-            c[i] += V[j]*kernel.Wtab(r2);
-        }
-    );
-    return c;
+    scalarField c;
+    vectorField g;
+    colourAndGradient(x, V, neighbours, kernel, c, g);
+    return g;
 }

@@ -32,14 +32,17 @@ vectorField colourGradient
     const sphKernel& kernel
 );
 
-//- Colour sum_j V_j W_ij, the particle itself included: about 1 inside,
-//  falling to about 1/2 at a free surface
-scalarField colour
+//- The colour sum_j V_j W_ij (the particle itself included: about 1
+//  inside, falling to about 1/2 at a free surface) and its gradient, in one
+//  pair loop
+void colourAndGradient
 (
     const vectorField& x,
     const scalarField& V,
     const cellLinkedList& neighbours,
-    const sphKernel& kernel
+    const sphKernel& kernel,
+    scalarField& c,
+    vectorField& gradC
 );
 
 } // End namespace sphTools

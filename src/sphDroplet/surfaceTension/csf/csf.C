@@ -49,11 +49,11 @@ void Foam::surfaceTensions::csf::addAcceleration
         V[i] = cloud.mass[i]/rho[i];
     }
 
-    // Outward normals: minus the gradient of the colour sum_j V_j W_ij
-    const vectorField nrm
-    (
-        -sphTools::colourGradient(cloud.x, V, neighbours, kernel)
-    );
+    // Outward normals: minus the gradient of the colour c = sum_j V_j W_ij
+    scalarField c;
+    vectorField nrm;
+    sphTools::colourAndGradient(cloud.x, V, neighbours, kernel, c, nrm);
+    nrm = -nrm;
 
     boolList valid(n);
     vectorField nHat(n, Zero);
@@ -85,13 +85,6 @@ void Foam::surfaceTensions::csf::addAcceleration
             divN[i] += V[j]*F*((nHat[j] - nHat[i]) & rij);
             wSum[i] += V[j]*W;
         }
-    );
-
-    const scalarField c
-    (
-        depthCorrection_
-      ? sphTools::colour(cloud.x, V, neighbours, kernel)
-      : scalarField()
     );
 
     forAll(dUdt, i)

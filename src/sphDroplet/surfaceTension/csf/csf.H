@@ -77,7 +77,7 @@ public:
 
     virtual label nLoops() const
     {
-        return depthCorrection_ ? 3 : 2;
+        return 2;
     }
 
     virtual void addAcceleration
