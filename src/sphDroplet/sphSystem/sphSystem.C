@@ -45,7 +45,8 @@ Foam::sphSystem::sphSystem
     nRemoved_(0),
     massRemoved_(0),
     nPairs_(0),
-    lastLoopPairs_(0)
+    lastLoopPairs_(0),
+    offsetReported_(false)
 {
     sphTools::checkKeywords
     (
@@ -88,6 +89,32 @@ Foam::sphSystem::sphSystem
 
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::sphSystem::reportPressureOffset()
+{
+    const scalar pOff = surfaceTension_->pressureOffset();
+    if (offsetReported_ || pOff == 0)
+    {
+        return;
+    }
+    offsetReported_ = true;
+    // The offset balances the cohesion of a pair-force surface tension; a
+    // soft liquid does not keep the surface layer its calibration assumes
+    const scalar ratio = pOff/(eos_->rho0()*sqr(eos_->c0()));
+    Info<< "Surface-tension pressure offset " << pOff << " Pa = " << ratio
+        << " rho0 c0^2" << endl;
+    if (ratio > 0.005)
+    {
+        WarningInFunction
+            << "The surface tension's pressure offset is " << ratio
+            << " of rho0 c0^2 (entry equationOfState/c0 = " << eos_->c0()
+            << " m/s): the pairwiseForce Laplace pressure was measured 34%,"
+            << " 13% and 7.5% below 2 sigma/R at 0.024, 0.006 and 0.0015"
+            << " (tutorials/sphDropletFoam/validation/README.md); a larger c0"
+            << " brings sigma closer to the one given" << endl;
+    }
+}
+
 
 void Foam::sphSystem::updateNeighbours()
 {
@@ -132,6 +159,7 @@ void Foam::sphSystem::computeRates
     }
 
     surfaceTension_->prepare(cloud_, rhoPred, kernel);
+    reportPressureOffset();
     scalarField& p = cloud_.p;
     scalarField& c = cloud_.c;
     #pragma omp parallel for schedule(static)

@@ -126,6 +126,10 @@ private:
         //- Pair visits of one neighbour loop at the current positions
         label lastLoopPairs_;
 
+        //- The surface tension's pressure offset against the liquid's
+        //  stiffness has been reported
+        bool offsetReported_;
+
 
     // Private member functions
 
@@ -138,6 +142,10 @@ private:
         {
             return eos_->p(rho, e) + surfaceTension_->pressureOffset();
         }
+
+        //- Report a surface-tension pressure offset against rho0 c0^2, and
+        //  warn when the liquid is too soft for its calibration
+        void reportPressureOffset();
 
         //- Rates from the given velocity, density and energy at the
         //  current positions; for numberDensity rhoPred is replaced by the

@@ -39,6 +39,13 @@ Description
     the model adds -p_v0 to the equation of state's pressure
     (pressureOffset()), so the bulk stays at rho0.
 
+    Accuracy (validation/README.md): the offset is about 3 sigma/dx, tens of
+    times the Laplace pressure, and near the surface the equation of state
+    carries it through the SPH pressure gradient, whose own stress there
+    changes sigma. On a relaxed drop at R/dx 10 the Laplace pressure is
+    34%, 13%, 7.5% low at offset/(rho0 c0^2) = 0.024, 0.006, 0.0015, and 93%
+    low at h/dx 2; sphSystem reports the ratio and warns above 0.005.
+
     \verbatim
         surfaceTension
         {
