@@ -144,19 +144,16 @@ TEST_P(kernelTest, halfSpaceDepthOfLatticeLayers)
     // depth is ill-determined; csf weights them by their small |grad c|.)
     const scalar dx = 1e-6;
     autoPtr<sphKernel> W(sphKernel::New(GetParam(), 1.3*dx, dictionary()));
-    for (label k = 0; k < 1; ++k)
+    const scalar depth = 0.5*dx;
+    scalar C = 0;
+    for (label i = -4; i <= 4; ++i)
+    for (label j = -4; j <= 4; ++j)
+    for (label l = 0; l <= 6; ++l)
     {
-        const scalar depth = (k + 0.5)*dx;
-        scalar C = 0;
-        for (label i = -4; i <= 4; ++i)
-        for (label j = -4; j <= 4; ++j)
-        for (label l = 0; l <= 6; ++l)
-        {
-            const vector r(i*dx, j*dx, (l + 0.5)*dx - depth);
-            C += W->W(mag(r))*pow3(dx);
-        }
-        EXPECT_NEAR(W->halfSpaceDepth(C), depth, 0.1*dx) << GetParam() << " layer " << k;
+        const vector r(i*dx, j*dx, (l + 0.5)*dx - depth);
+        C += W->W(mag(r))*pow3(dx);
     }
+    EXPECT_NEAR(W->halfSpaceDepth(C), depth, 0.1*dx) << GetParam();
 }
 
 
