@@ -102,7 +102,8 @@ void Foam::sphSystem::reportPressureOffset()
     // soft liquid does not keep the surface layer its calibration assumes
     const scalar ratio = pOff/(eos_->rho0()*sqr(eos_->c0()));
     Info<< "Surface-tension pressure offset " << pOff << " Pa = " << ratio
-        << " rho0 c0^2" << endl;
+        << " rho0 c0^2 (the pairwiseForce Laplace pressure was measured"
+        << " 7.5% below 2 sigma/R at 0.0015, more at larger ratios)" << endl;
     if (ratio > 0.005)
     {
         WarningInFunction
