@@ -102,17 +102,16 @@ void Foam::sphSystem::reportPressureOffset()
     // soft liquid does not keep the surface layer its calibration assumes
     const scalar ratio = pOff/(eos_->rho0()*sqr(eos_->c0()));
     Info<< "Surface-tension pressure offset " << pOff << " Pa = " << ratio
-        << " rho0 c0^2 (the pairwiseForce Laplace pressure was measured"
-        << " 7.5% below 2 sigma/R at 0.0015, more at larger ratios)" << endl;
+        << " rho0 c0^2 (the pairwiseForce Laplace pressure was measured 34%,"
+        << " 13% and 7.5% below 2 sigma/R at 0.024, 0.006 and 0.0015:"
+        << " tutorials/sphDropletFoam/validation/README.md)" << endl;
     if (ratio > 0.005)
     {
         WarningInFunction
             << "The surface tension's pressure offset is " << ratio
-            << " of rho0 c0^2 (entry equationOfState/c0 = " << eos_->c0()
-            << " m/s): the pairwiseForce Laplace pressure was measured 34%,"
-            << " 13% and 7.5% below 2 sigma/R at 0.024, 0.006 and 0.0015"
-            << " (tutorials/sphDropletFoam/validation/README.md); a larger c0"
-            << " brings sigma closer to the one given" << endl;
+            << " of rho0 c0^2, above 0.005 (entry equationOfState/c0 = "
+            << eos_->c0() << " m/s): a larger c0 brings sigma closer to the"
+            << " one given" << endl;
     }
 }
 
