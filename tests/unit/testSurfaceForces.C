@@ -131,7 +131,7 @@ TEST(pairwiseForce, cloudConservesMomentumAndEnergy)
     EXPECT_LT(mag(r.force), 1e-12*r.forceScale);
 
     // The same forces and energy by brute force, from the calibration on
-    // the lattice of the mean particle volume
+    // the lattice of the set-up spacing (1e-6 m)
     sphParticles cloud2(sphTest::randomCloud(1500, 15e-6, 7));
     std::string text = pairwiseText(0.0728);
     text.replace(text.find("pairwiseForce"), 13, "none");
@@ -147,12 +147,7 @@ TEST(pairwiseForce, cloudConservesMomentumAndEnergy)
         at[c2.origId[k]] = k;
     }
 
-    scalar V = 0;
-    forAll(c.x, i)
-    {
-        V += c.mass[i]/c.rho[i];
-    }
-    const scalar dx = std::cbrt(V/c.size());
+    const scalar dx = 1e-6;
     const scalar R = 2*1.3e-6;
     scalar sigma1, e1, v1;
     pairwiseForce::latticeSums(R, dx, sigma1, e1, v1);

@@ -33,7 +33,7 @@ Foam::sphSystem::sphSystem
             sphDict.subDict("densityReinitialisation")
         )
     ),
-    surfaceTension_(surfaceTension::New(sphDict)),
+    surfaceTension_(surfaceTension::New(sphDict, dx)),
     viscosity_(viscosityModel::New(sphDict)),
     shifting_(sphDict),
     treatment_(densityTreatmentNames.get("densityTreatment", sphDict)),
@@ -489,6 +489,8 @@ void Foam::sphSystem::restart(const label stepIndex)
 {
     stepIndex_ = stepIndex;
     updateNeighbours();
+    // A model that calibrates does it from the set-up, as at the start
+    surfaceTension_->prepare(cloud_, cloud_.rho, *kernel_);
 }
 
 

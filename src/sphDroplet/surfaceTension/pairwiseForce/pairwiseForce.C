@@ -122,18 +122,20 @@ void Foam::surfaceTensions::pairwiseForce::prepare
     const sphKernel& kernel
 ) const
 {
-    if (calibrated_ || cloud.size() == 0)
+    if (!calibrated_ && cloud.size())
     {
-        return;
+        calibrate(spacing(cloud, rho), kernel);
     }
+}
+
+
+void Foam::surfaceTensions::pairwiseForce::calibrate
+(
+    const scalar dx,
+    const sphKernel& kernel
+) const
+{
     range_ = min(rangeByH_*kernel.h(), kernel.rSupport());
-    // The spacing of the cloud: the cube root of the mean particle volume
-    scalar V = 0;
-    forAll(rho, i)
-    {
-        V += cloud.mass[i]/rho[i];
-    }
-    const scalar dx = std::cbrt(V/cloud.size());
     scalar sigma1, e1, virial1;
     latticeSums(range_, dx, sigma1, e1, virial1);
     if (sigma1 <= 0)
@@ -191,6 +193,10 @@ Foam::scalar Foam::surfaceTensions::pairwiseForce::surfaceEnergy
     const sphKernel& kernel
 ) const
 {
+    if (!calibrated_ && spacing_ > 0)
+    {
+        calibrate(spacing_, kernel);
+    }
     if (!calibrated_)
     {
         return 0;

@@ -27,7 +27,8 @@ Description
         sigma = - s/(2 dx^2) sum_{d >= 1} d sum_{ny, nz} u1(dx |(d, ny, nz)|),
 
     u1 the potential for s = 1, so s = sigma/sigma1. dx is the spacing of
-    the cloud (cube root of the mean particle volume at the first call). The same lattice sums
+    the set-up (dropletProperties), so a restart calibrates as the start
+    did. The same lattice sums
     give the bulk energy per particle e_b = 1/2 sum_{n != 0} u(dx |n|).
 
     The force adds a virial pressure p_v,i = rho_i/(6 m_i) sum_j r_ij . F_ij
@@ -85,6 +86,9 @@ class pairwiseForce
     mutable scalar bulkVirial_;
 
 
+
+    //- Calibrate for spacing dx
+    void calibrate(const scalar dx, const sphKernel& kernel) const;
 
     //- For each particle, the sum of f(r_ij) over its neighbours in range
     template<class F>

@@ -12,7 +12,8 @@ constexpr Foam::scalar Foam::surfaceTension::sigmaWater;
 
 Foam::surfaceTension::surfaceTension(const dictionary& dict)
 :
-    sigma_(dict.getOrDefault<scalar>("sigma", 0))
+    sigma_(dict.getOrDefault<scalar>("sigma", 0)),
+    spacing_(0)
 {
     if (sigma_ < 0)
     {
@@ -30,9 +31,29 @@ Foam::scalar Foam::surfaceTension::readSigma(const dictionary& dict)
 }
 
 
+Foam::scalar Foam::surfaceTension::spacing
+(
+    const sphParticles& cloud,
+    const scalarField& rho
+) const
+{
+    if (spacing_ > 0)
+    {
+        return spacing_;
+    }
+    scalar V = 0;
+    forAll(rho, i)
+    {
+        V += cloud.mass[i]/rho[i];
+    }
+    return std::cbrt(V/max(cloud.size(), 1));
+}
+
+
 Foam::autoPtr<Foam::surfaceTension> Foam::surfaceTension::New
 (
-    const dictionary& sphDict
+    const dictionary& sphDict,
+    const scalar dx
 )
 {
     const dictionary* dictPtr = sphDict.findDict("surfaceTension");
@@ -50,6 +71,7 @@ Foam::autoPtr<Foam::surfaceTension> Foam::surfaceTension::New
     );
 
     autoPtr<surfaceTension> modelPtr(cstr(dict));
+    modelPtr->spacing_ = dx;
     Info<< "Surface tension: " << modelType;
     if (modelPtr->sigma() > 0)
     {

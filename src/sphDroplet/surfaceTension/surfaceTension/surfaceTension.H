@@ -42,8 +42,17 @@ protected:
     //- Surface tension [N/m]
     scalar sigma_;
 
+    //- Spacing of the set-up lattice [m], 0 if not given (a model that
+    //  calibrates on it then takes the cloud's at its first call); from
+    //  the set-up, so that a restart calibrates as the start did
+    scalar spacing_;
+
     //- sigma from the dictionary, > 0; water (sigmaWater) if not given
     static scalar readSigma(const dictionary& dict);
+
+    //- The set-up spacing, or without it the cube root of the cloud's
+    //  mean particle volume
+    scalar spacing(const sphParticles& cloud, const scalarField& rho) const;
 
 public:
 
@@ -63,8 +72,13 @@ public:
 
     explicit surfaceTension(const dictionary& dict);
 
-    //- Select from the surfaceTension sub-dictionary (none if absent)
-    static autoPtr<surfaceTension> New(const dictionary& sphDict);
+    //- Select from the surfaceTension sub-dictionary (none if absent),
+    //  for the particle spacing dx of the set-up (0: not known)
+    static autoPtr<surfaceTension> New
+    (
+        const dictionary& sphDict,
+        const scalar dx = 0
+    );
 
     virtual ~surfaceTension() = default;
 
