@@ -52,6 +52,12 @@ add_test(NAME case.Validation.oscillatingDrop
     COMMAND bash ${VALIDATION}/oscillatingDrop/Allrun --quick)
 add_test(NAME case.Validation.convergence
     COMMAND bash ${VALIDATION}/convergence/Allrun --quick)
+# The pairwise force over 20 capillary times without dissipation: energy
+# conserved, kinetic energy not growing, no particle lost (its level, 5% of
+# sigma A from the lattice's release, is above the 1% target)
+add_test(NAME case.Validation.inviscidDrop
+    COMMAND bash ${VALIDATION}/inviscidDrop/Allrun --quick
+        --targets growth,energy,radius,removed)
 
 # interFoam (VOF) companion cases and the SPH-VOF cross-check (issue 5)
 foreach(caseTest CollisionCase VofPipeline)

@@ -58,6 +58,24 @@ TEST_P(kernelTest, derivativeMatchesFiniteDifference)
 }
 
 
+TEST_P(kernelTest, secondDerivativeMatchesFiniteDifference)
+{
+    const scalar h = 2e-6;
+    autoPtr<sphKernel> W(sphKernel::New(GetParam(), h, dictionary()));
+    const scalar scale = mag(W->d2Wdr2(0));
+    ASSERT_GT(scale, 0);
+    for (scalar q = 0.05; q < 1.99; q += 0.0731)
+    {
+        const scalar r = q*h;
+        const scalar d = 1e-6*h;
+        const scalar fd = (W->dWdr(r + d) - W->dWdr(r - d))/(2*d);
+        EXPECT_NEAR(W->d2Wdr2(r), fd, 1e-6*scale)
+            << GetParam() << " q = " << q;
+    }
+    EXPECT_EQ(W->d2Wdr2(1.0001*W->rSupport()), 0);
+}
+
+
 TEST_P(kernelTest, gradientIntegralIsZeroAndMomentIsMinusOne)
 {
     // int grad W dV = 0 by symmetry; int x_a dW/dx_a dV = -1 (integration

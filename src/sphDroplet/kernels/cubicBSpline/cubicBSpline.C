@@ -47,3 +47,18 @@ Foam::scalar Foam::sphKernels::cubicBSpline::dWdr(const scalar r) const
     }
     return 0;
 }
+
+
+Foam::scalar Foam::sphKernels::cubicBSpline::d2Wdr2(const scalar r) const
+{
+    const scalar q = r/h();
+    if (q < 1)
+    {
+        return sigma_/sqr(h())*(-3 + 4.5*q);
+    }
+    if (q < 2)
+    {
+        return sigma_/sqr(h())*1.5*(2 - q);
+    }
+    return 0;
+}

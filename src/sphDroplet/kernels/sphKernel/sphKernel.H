@@ -134,6 +134,10 @@ public:
         //- Analytic radial derivative dW/dr
         virtual scalar dWdr(const scalar r) const = 0;
 
+        //- Analytic second radial derivative d2W/dr2 (for the Hessian
+        //  grad grad W of a force derived from kernel gradients)
+        virtual scalar d2Wdr2(const scalar r) const = 0;
+
         //- Tabulated W and F = (1/r) dW/dr from r^2 (r^2 < rSupport^2);
         //  grad_i W_ij = F*(x_i - x_j)
         inline void WF(const scalar r2, scalar& W, scalar& F) const

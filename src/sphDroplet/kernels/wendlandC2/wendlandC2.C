@@ -40,3 +40,15 @@ Foam::scalar Foam::sphKernels::wendlandC2::dWdr(const scalar r) const
     }
     return 0;
 }
+
+
+Foam::scalar Foam::sphKernels::wendlandC2::d2Wdr2(const scalar r) const
+{
+    // d/dq [-5 q (1 - q/2)^3] = -5 (1 - q/2)^2 (1 - 2q)
+    const scalar q = r/h();
+    if (q < 2)
+    {
+        return -sigma_/sqr(h())*5*sqr(1 - 0.5*q)*(1 - 2*q);
+    }
+    return 0;
+}

@@ -47,6 +47,8 @@ public:
     virtual scalar W(const scalar r) const;
 
     virtual scalar dWdr(const scalar r) const;
+
+    virtual scalar d2Wdr2(const scalar r) const;
 };
 
 } // End namespace sphKernels

@@ -1,0 +1,267 @@
+// Area surface energy: kinetic + internal + surface energy is conserved by
+// the rates, momentum and angular momentum are conserved, the calibration
+// gives sigma per unit area of a lattice face, and the area follows a dilation
+#include "areaEnergy.H"
+#include "sphSystem.H"
+#include "sphKernel.H"
+#include "cellLinkedList.H"
+#include "testHelpers.H"
+#include "mathematicalConstants.H"
+#include <gtest/gtest.h>
+
+using namespace Foam;
+using surfaceTensions::areaEnergy;
+
+namespace
+{
+
+const scalar dx = 1e-6;
+
+autoPtr<sphKernel> makeKernel(const word& type = "cubicBSpline")
+{
+    return sphKernel::New
+    (
+        sphTest::dictFromString("kernel " + type + "; hByDx 1.3;"), dx
+    );
+}
+
+autoPtr<surfaceTension> makeModelFrom(const std::string& text)
+{
+    return surfaceTension::New(sphTest::dictFromString(text), dx);
+}
+
+autoPtr<surfaceTension> makeModel(const scalar sigma)
+{
+    return makeModelFrom
+    (
+        "surfaceTension { model areaEnergy; sigma "
+      + std::to_string(sigma) + "; }"
+    );
+}
+
+//- A ball of lattice sites of radius R/dx, each moved at random by up to
+//  jitter dx, sorted by the neighbour list
+sphParticles jitteredBall
+(
+    const scalar RbyDx,
+    const scalar jitter,
+    const cellLinkedList&
+)
+{
+    Random rnd(3);
+    const label n = label(RbyDx) + 1;
+    DynamicList<point> pts;
+    for (label a = -n; a <= n; ++a)
+        for (label b = -n; b <= n; ++b)
+            for (label c = -n; c <= n; ++c)
+                if (a*a + b*b + c*c <= sqr(RbyDx))
+                {
+                    pts.append
+                    (
+                        dx*(vector(a, b, c)
+                      + jitter*(rnd.sample01<vector>() - vector::uniform(0.5)))
+                    );
+                }
+    sphParticles cloud;
+    cloud.setSize(pts.size());
+    forAll(pts, i)
+    {
+        cloud.x[i] = pts[i];
+        cloud.U[i] = Zero;
+        cloud.rho[i] = 1000;
+        cloud.mass[i] = 1000*pow3(dx);
+        cloud.dropId[i] = 0;
+        cloud.origId[i] = i;
+    }
+    return cloud;
+}
+
+struct ballCase
+{
+    autoPtr<sphKernel> kernel;
+    cellLinkedList neighbours;
+    sphParticles cloud;
+    autoPtr<surfaceTension> model;
+
+    explicit ballCase(const scalar RbyDx, const scalar jitter)
+    :
+        kernel(makeKernel()),
+        neighbours(kernel->rSupport()),
+        model(makeModel(0.0728))
+    {
+        cloud = jitteredBall(RbyDx, jitter, neighbours);
+        labelList newToOld;
+        neighbours.build(cloud.x, newToOld);
+        cloud.reorder(newToOld);
+    }
+
+    //- Re-bin after a move of the particles
+    void rebin()
+    {
+        labelList newToOld;
+        neighbours.build(cloud.x, newToOld);
+        cloud.reorder(newToOld);
+    }
+
+    vectorField forces()
+    {
+        vectorField a(cloud.size(), Zero);
+        model->addAcceleration(cloud, cloud.rho, neighbours, kernel(), a);
+        return cloud.mass*a;
+    }
+
+    scalar energy() const
+    {
+        return model->surfaceEnergy(cloud, neighbours, kernel());
+    }
+};
+
+} // End anonymous namespace
+
+
+class areaEnergyJitter : public ::testing::TestWithParam<scalar> {};
+
+TEST_P(areaEnergyJitter, kineticPlusInternalPlusSurfaceEnergyIsConserved)
+{
+    // The rates of a jittered, moving ball: the powers of the forces into
+    // kinetic and internal energy against the rate of change of E along
+    // the motion (positions by U, volumes by the continuity equation);
+    // the larger jitter brings pairs inside the repulsive core
+    autoPtr<sphKernel> kernel(makeKernel());
+    cellLinkedList unused(kernel->rSupport());
+    sphParticles cloud(jitteredBall(4.5, GetParam(), unused));
+    Random rnd(5);
+    forAll(cloud.x, i)
+    {
+        cloud.U[i] = rnd.sample01<vector>() - vector::uniform(0.5);
+        cloud.rho[i] = 1000*(1 + 0.02*(rnd.sample01<scalar>() - 0.5));
+    }
+    sphSystem sph
+    (
+        sphTest::dictFromString
+        (
+            "kernel cubicBSpline; hByDx 1.3; densityTreatment continuity;"
+            " densityReinitialisation { model none; interval 0; }"
+            " XSPH { epsilon 0; } viscosity { model none; }"
+            " internalEnergy true;"
+            " equationOfState { model Tait; rho0 1000; c0 20; gamma 7; }"
+            " surfaceTension { model areaEnergy; sigma 0.0728; }"
+        ),
+        std::move(cloud),
+        dx,
+        boundBox(point::uniform(-1), point::uniform(1))
+    );
+    sph.start();
+    const sphParticles& c = sph.cloud();
+    const sphTest::rateSums r(sphTest::sumRates(c));
+
+    const scalar eps = 1e-7*dx;
+    auto energyAt = [&](const scalar t)
+    {
+        sphParticles moved(c);
+        moved.x += t*c.U;
+        moved.rho += t*c.drhodt;
+        return sph.surfaceTensionModel().surfaceEnergy
+        (
+            moved, sph.neighbours(), sph.kernel()
+        );
+    };
+    const scalar dEdt = (energyAt(eps) - energyAt(-eps))/(2*eps);
+    ASSERT_GT(mag(dEdt), 0);
+    EXPECT_LT
+    (
+        mag(r.kineticPower + r.internalPower + dEdt),
+        1e-6*(r.powerScale + mag(dEdt))
+    );
+}
+
+
+INSTANTIATE_TEST_SUITE_P(areaEnergy, areaEnergyJitter, ::testing::Values(0.3, 0.7));
+
+
+TEST(areaEnergy, conservesLinearAndAngularMomentum)
+{
+    ballCase b(5, 0.4);
+    const vectorField f(b.forces());
+    vector F(Zero), T(Zero);
+    scalar fScale = 0, tScale = 0;
+    forAll(f, i)
+    {
+        F += f[i];
+        T += b.cloud.x[i] ^ f[i];
+        fScale += mag(f[i]);
+        tScale += mag(b.cloud.x[i])*mag(f[i]);
+    }
+    ASSERT_GT(fScale, 0);
+    EXPECT_LT(mag(F), 1e-12*fScale);
+    EXPECT_LT(mag(T), 1e-12*tScale);
+}
+
+
+TEST(areaEnergy, noForceOrEnergyInsideALattice)
+{
+    // The interior of a cube: gradients vanish there, so the energy is that
+    // of its faces, edges and corners; a quadratic fit over the side gives
+    // the face energy, 6 sigma L^2
+    const scalar sigma = 0.0728;
+    scalarList E(3);
+    const labelList sides({12, 16, 20});
+    forAll(sides, k)
+    {
+        autoPtr<sphKernel> kernel(makeKernel());
+        cellLinkedList neighbours(kernel->rSupport());
+        sphParticles cloud(sphParticles::cube(sides[k], dx, 1000));
+        labelList newToOld;
+        neighbours.build(cloud.x, newToOld);
+        cloud.reorder(newToOld);
+        autoPtr<surfaceTension> model(makeModel(sigma));
+        model->prepare(cloud, cloud.rho, kernel());
+        E[k] = model->surfaceEnergy(cloud, neighbours, kernel());
+    }
+    // E(n) = a n^2 + b n + c exactly for n beyond the support
+    const scalar n0 = 12, n1 = 16, n2 = 20;
+    const scalar a =
+        ((E[2] - E[1])/(n2 - n1) - (E[1] - E[0])/(n1 - n0))/(n2 - n0);
+    EXPECT_NEAR(a, 6*sigma*sqr(dx), 1e-9*sigma*sqr(dx));
+}
+
+
+TEST(areaEnergy, energyIsUnchangedByADilation)
+{
+    // A ball of the lattice and the same ball spread by 2%: the area
+    // measure follows the shape, not the particles' spacing, so E changes
+    // as the area, by 4%
+    ballCase b(6, 0);
+    b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
+    const scalar E0 = b.energy();
+    b.cloud.x *= 1.02;
+    b.cloud.rho /= pow3(1.02);
+    b.rebin();
+    EXPECT_NEAR(b.energy()/E0, sqr(1.02), 0.01);
+}
+
+
+TEST(areaEnergy, unknownEntryIsRefusedWithItsName)
+{
+    std::string msg;
+    try
+    {
+        makeModelFrom("surfaceTension { model areaEnergy; sigmaa 1; }");
+    }
+    catch (const IOerror& err)
+    {
+        msg = err.message();
+    }
+    EXPECT_NE(msg.find("sigmaa"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("sigma"), std::string::npos) << msg;
+}
+
+
+TEST(areaEnergy, latticeBallEnergyIsSigmaTimesItsArea)
+{
+    ballCase b(10, 0);
+    b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
+    const scalar R = std::cbrt(3*b.cloud.size()/(4*constant::mathematical::pi))*dx;
+    const scalar ratio = b.energy()/(0.0728*4*constant::mathematical::pi*sqr(R));
+    EXPECT_NEAR(ratio, 1, 0.1);
+}
