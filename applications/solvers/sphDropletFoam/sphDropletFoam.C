@@ -33,6 +33,8 @@ Description
 #include "sphVTKWriter.H"
 #include "sphHistory.H"
 #include "sphCloudObject.H"
+#include "sphRunawayGuard.H"
+#include "sphAtomicWrite.H"
 
 #include <omp.h>
 #include <chrono>
@@ -67,7 +69,12 @@ int main(int argc, char *argv[])
 
     #include "createFields.H"
 
+    // A restart from a corrupt state stops here, before anything is written
+    const sphRunawayGuard guard(runTime, sphProperties, sph, maxCo);
+    guard.check(sph);
+
     // Nothing was written so far: from here on the run writes its results
+    sphTools::removeStaleStaging(runTime);
     sphHistory history(runTime);
     history.write(sph.cloud(), sph.surfaceEnergy());
     if (!restarting)
@@ -89,6 +96,9 @@ int main(int argc, char *argv[])
         ++runTime;
 
         sph.evolve(runTime.deltaTValue());
+
+        // A runaway stops before this state reaches a file
+        guard.check(sph);
 
         const bool writing = runTime.writeTime();
         const bool logging =
@@ -116,6 +126,7 @@ int main(int argc, char *argv[])
             {
                 // Removal reorders the cloud
                 cells = findCells();
+                guard.check(sph);
             }
 
             const scalarField p(sph.pressure());
@@ -128,7 +139,16 @@ int main(int argc, char *argv[])
                 runTime.deltaTValue()
             );
             vtkWriter.write(sph.cloud(), p);
-            runTime.write();
+
+            // What Time::write writes besides uniform/time (which the cloud
+            // writer staged), in place
+            runTime.objectRegistry::writeObject
+            (
+                runTime.writeFormat(),
+                IOstream::currentVersion,
+                runTime.writeCompression(),
+                true
+            );
         }
 
         if (logging)

@@ -7,16 +7,19 @@
 #include "OFstream.H"
 #include "IFstream.H"
 #include "cloud.H"
+#include "sphAtomicWrite.H"
+#include "OSspecific.H"
 
 namespace
 {
 
-// Write one field of the cloud
+// Write one field of the cloud into the staging folder
 template<class Type>
 void writeField
 (
     const Foam::Time& runTime,
     const Foam::fileName& local,
+    const Foam::fileName& dir,
     const Foam::word& name,
     const Foam::List<Type>& values
 )
@@ -36,7 +39,13 @@ void writeField
         ),
         values
     );
-    field.write();
+    sphTools::writeObjectTo
+    (
+        field,
+        dir/name,
+        runTime.writeFormat(),
+        runTime.writeCompression()
+    );
 }
 
 
@@ -100,11 +109,10 @@ void Foam::sphCloudIO::write
     const scalar deltaT
 ) const
 {
-    // Full precision: a restart must read back what was computed
-    const unsigned int oldPrecision = IOstream::defaultPrecision(17);
-
+    // Everything a restart reads is staged and renamed as the last step
+    const fileName staging(sphTools::beginTimeFolder(runTime_));
     const fileName local(cloudDir());
-    const fileName dir(runTime_.timePath()/local);
+    const fileName dir(staging/local);
     mkDir(dir);
 
     // positions: the legacy "(x y z) celli" records ParaView's reader needs
@@ -120,6 +128,7 @@ void Foam::sphCloudIO::write
             false
         );
         OFstream os(dir/"positions");
+        // Full precision: a restart must read back what was computed
         os.precision(17);
         io.writeHeader(os, "Cloud<sphParticle>");
         os  << cloud.size() << nl << token::BEGIN_LIST << nl;
@@ -129,20 +138,25 @@ void Foam::sphCloudIO::write
         }
         os  << token::END_LIST << nl;
         IOobject::writeEndDivider(os);
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write " << os.name() << nl << exit(FatalError);
+        }
     }
 
-    writeField(runTime_, local, "U", cloud.U);
-    writeField(runTime_, local, "rho", cloud.rho);
-    writeField(runTime_, local, "p", p);
-    writeField(runTime_, local, "e", cloud.e);
-    writeField(runTime_, local, "mass", cloud.mass);
-    writeField(runTime_, local, "n", cloud.n);
-    writeField(runTime_, local, "dropId", cloud.dropId);
-    writeField(runTime_, local, "origId", cloud.origId);
-    writeField(runTime_, local, "dUdt", cloud.dUdt);
-    writeField(runTime_, local, "drhodt", cloud.drhodt);
-    writeField(runTime_, local, "dedt", cloud.dedt);
-    writeField(runTime_, local, "dxXSPH", cloud.dxXSPH);
+    writeField(runTime_, local, dir, "U", cloud.U);
+    writeField(runTime_, local, dir, "rho", cloud.rho);
+    writeField(runTime_, local, dir, "p", p);
+    writeField(runTime_, local, dir, "e", cloud.e);
+    writeField(runTime_, local, dir, "mass", cloud.mass);
+    writeField(runTime_, local, dir, "n", cloud.n);
+    writeField(runTime_, local, dir, "dropId", cloud.dropId);
+    writeField(runTime_, local, dir, "origId", cloud.origId);
+    writeField(runTime_, local, dir, "dUdt", cloud.dUdt);
+    writeField(runTime_, local, dir, "drhodt", cloud.drhodt);
+    writeField(runTime_, local, dir, "dedt", cloud.dedt);
+    writeField(runTime_, local, dir, "dxXSPH", cloud.dxXSPH);
 
     // Cloud properties, for decomposePar
     {
@@ -160,7 +174,13 @@ void Foam::sphCloudIO::write
             )
         );
         props.add("geometry", word("positions"));
-        props.regIOobject::write();
+        sphTools::writeObjectTo
+        (
+            props,
+            staging/"uniform"/local/"cloudProperties",
+            IOstream::ASCII,
+            IOstream::UNCOMPRESSED
+        );
     }
 
     // Integrator state
@@ -182,10 +202,38 @@ void Foam::sphCloudIO::write
         state.add("stepIndex", stepIndex);
         state.add("deltaT", deltaT);
         state.add("nParticles", cloud.size());
-        state.regIOobject::write();
+        sphTools::writeObjectTo
+        (
+            state,
+            staging/"uniform"/"sphState",
+            IOstream::ASCII,
+            IOstream::UNCOMPRESSED
+        );
     }
 
-    IOstream::defaultPrecision(oldPrecision);
+    // The time dictionary that Time::write would write in place
+    sphTools::writeTimeDict(runTime_, staging);
+
+    sphTools::commitTimeFolder(runTime_, staging);
+    purge();
+}
+
+
+void Foam::sphCloudIO::purge() const
+{
+    // controlDict's purgeWrite, which Time::write would apply
+    const label nKeep =
+        runTime_.controlDict().getOrDefault<label>("purgeWrite", 0);
+    if (nKeep <= 0)
+    {
+        return;
+    }
+    written_.push_back(runTime_.timePath());
+    while (label(written_.size()) > nKeep)
+    {
+        rmDir(written_.front());
+        written_.pop_front();
+    }
 }
 
 

@@ -17,6 +17,10 @@ Description
         positions, for decomposePar) and <time>/uniform/sphState (the exact
         time value, the step index and the last time step).
 
+    The time folder is staged and renamed as the last step (sphAtomicWrite),
+    with the time dictionary uniform/time that Time::write would write, so a
+    run killed while writing leaves the complete folder or none.
+
     The cloud is written with 17 significant digits in ascii (or in binary,
     following writeFormat), so a restart reads back the same numbers.
 
@@ -28,6 +32,8 @@ Description
 #include "sphParticles.H"
 #include "Time.H"
 
+#include <deque>
+
 namespace Foam
 {
 
@@ -36,8 +42,14 @@ class sphCloudIO
     const Time& runTime_;
     const word cloudName_;
 
+    //- Time folders written by this run, oldest first, for purgeWrite
+    mutable std::deque<fileName> written_;
+
     //- Local path of the cloud, lagrangian/<cloudName>
     fileName cloudDir() const;
+
+    //- Remove the oldest time folders beyond controlDict's purgeWrite
+    void purge() const;
 
 public:
 

@@ -2,6 +2,7 @@
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "SortableList.H"
+#include "sphAtomicWrite.H"
 
 #include <vtkSmartPointer.h>
 #include <vtkPoints.h>
@@ -125,8 +126,10 @@ void Foam::sphVTKWriter::write
         dir()/(cloudName_ + "_" + runTime_.timeName() + ".vtp")
     );
 
+    // Under a hidden name, renamed when complete: a kill leaves no partial
+    // file (and the .pvd lists only complete ones)
     auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-    writer->SetFileName(file.c_str());
+    writer->SetFileName(sphTools::stagingFile(file).c_str());
     writer->SetInputData(poly);
     writer->SetDataModeToBinary();
     if (writer->Write() != 1)
@@ -135,6 +138,7 @@ void Foam::sphVTKWriter::write
             << "VTK could not write " << file << nl
             << exit(FatalError);
     }
+    sphTools::commitFile(file);
 
     writeCollection();
 }
@@ -164,18 +168,27 @@ void Foam::sphVTKWriter::writeCollection() const
     labelList order;
     sortedOrder(times, order);
 
-    OFstream os(dir()/(cloudName_ + ".pvd"));
-    os.precision(17);
-    os  << "<?xml version=\"1.0\"?>" << nl
-        << "<VTKFile type=\"Collection\" version=\"0.1\""
-        << " byte_order=\"LittleEndian\">" << nl
-        << "  <Collection>" << nl;
-    for (const label k : order)
+    const fileName pvd(dir()/(cloudName_ + ".pvd"));
     {
-        os  << "    <DataSet timestep=\"" << times[k]
-            << "\" group=\"\" part=\"0\" file=\"" << names[k].c_str()
-            << "\"/>" << nl;
+        OFstream os(sphTools::stagingFile(pvd));
+        os.precision(17);
+        os  << "<?xml version=\"1.0\"?>" << nl
+            << "<VTKFile type=\"Collection\" version=\"0.1\""
+            << " byte_order=\"LittleEndian\">" << nl
+            << "  <Collection>" << nl;
+        for (const label k : order)
+        {
+            os  << "    <DataSet timestep=\"" << times[k]
+                << "\" group=\"\" part=\"0\" file=\"" << names[k].c_str()
+                << "\"/>" << nl;
+        }
+        os  << "  </Collection>" << nl
+            << "</VTKFile>" << nl;
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write " << pvd << nl << exit(FatalError);
+        }
     }
-    os  << "  </Collection>" << nl
-        << "</VTKFile>" << nl;
+    sphTools::commitFile(pvd);
 }

@@ -55,7 +55,7 @@ Foam::sphSystem::sphSystem
             "kernel", "hByDx", "densityTreatment", "densityReinitialisation",
             "XSPH", "artificialViscosity", "internalEnergy",
             "equationOfState", "logInterval", "surfaceTension", "viscosity",
-            "particleShifting"
+            "particleShifting", "runawayGuard"
         }
     );
 
