@@ -59,7 +59,7 @@ add_test(NAME case.Validation.inviscidDrop
     COMMAND bash ${VALIDATION}/inviscidDrop/Allrun --quick
         --targets growth,energy,radius,removed)
 
-# interFoam (VOF) companion cases and the SPH-VOF cross-check (issue 5)
+# interFoam (VOF) companion cases and the SPH-VOF cross-check
 foreach(caseTest CollisionCase VofPipeline)
     add_test(NAME case.${caseTest}
         COMMAND bash ${CASES}/test${caseTest}.sh)

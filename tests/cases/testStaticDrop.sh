@@ -1,7 +1,7 @@
 #!/bin/bash
 # Static drop (validation/staticDrop, quick mode): with the csf surface
 # tension (depthCorrection, particle shifting) the Laplace pressure at 10
-# particles per radius is within the issue's 3% of 2 sigma/R.
+# particles per radius is within 3% of 2 sigma/R.
 . "$(dirname "$0")/common.sh"
 SPH_LAPLACE_TOLERANCE=0.03 \
     "$testsDir/../tutorials/sphDropletFoam/validation/staticDrop/Allrun" --quick \

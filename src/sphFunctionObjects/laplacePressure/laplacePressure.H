@@ -15,7 +15,7 @@ Description
 
     and the Weber number of eq. (20), We = rho V_r^2 d/sigma, with each. The
     paper's We 4.5 for its coalescence run is with eq. (21); Young-Laplace
-    halves sigma and doubles We (validation.md, section 1).
+    halves sigma and doubles We (doc/validation.md, section 1).
 
     Output postProcessing/<name>/<startTime>/laplacePressure.dat:
         time, then for the (up to two) largest drops: p_centre, R, sigma,

@@ -187,7 +187,7 @@ def foam_vector(path, name):
 
 
 # ---------------------------------------------------------------------------
-# Ashgriz & Poo (1990) regime boundaries (validation.md, section 2)
+# Ashgriz & Poo (1990) regime boundaries (doc/validation.md, section 2)
 # ---------------------------------------------------------------------------
 
 def weber_reflexive(B, Delta=1.0):
