@@ -33,6 +33,16 @@ foreach(caseTest Conservation Outputs Restart BadInput Removal Threads Outcome S
         COMMAND bash ${CASES}/test${caseTest}.sh)
 endforeach()
 
+# Exact restart with each model switched on in turn
+foreach(variant surfaceTension.none surfaceTension.csf surfaceTension.pairwiseForce
+        viscosity.artificial viscosity.morris viscosity.monaghanCleary
+        densityReinitialisation.none densityReinitialisation.summation
+        densityReinitialisation.shepard densityReinitialisation.MLS
+        particleShifting)
+    add_test(NAME case.Restart.${variant}
+        COMMAND bash ${CASES}/testRestart.sh ${variant})
+endforeach()
+
 # The paper's three runs at reduced resolution: tutorial, particles per drop,
 # end time, regime, least number of satellites. Fragmentation stops at 5 us:
 # at 1000 particles per drop the sheet has torn into two major pieces by

@@ -68,9 +68,9 @@ Foam::sphRunawayGuard::sphRunawayGuard
 Foam::string Foam::sphRunawayGuard::timeStepRemedy(const sphSystem& sph) const
 {
     OStringStream os;
-    os  << "The time step is probably too large for the liquid: deltaT = "
-        << runTime_.deltaTValue() << " s, while the stable step of the"
-        << " state at the start was " << startStableDeltaT_ << " s (maxCo "
+    os  << "Likely remedy: a smaller time step. deltaT = "
+        << runTime_.deltaTValue() << " s; the stable step of the state at"
+        << " the start was " << startStableDeltaT_ << " s (maxCo "
         << maxCo_ << ")." << nl
         << "    Use 'adjustTimeStep yes' with 'maxCo' <= 0.3 in "
         << runTime_.controlDict().name() << ", or a smaller 'deltaT'." << nl
