@@ -27,6 +27,8 @@ IOdictionary dropletProperties
     )
 );
 
+#include "checkInput.H"
+
 const dropletSet drops(dropletProperties);
 
 const bool adjustTimeStep =

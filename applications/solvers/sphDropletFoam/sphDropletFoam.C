@@ -26,6 +26,7 @@ Description
 #include "Time.H"
 #include "polyMesh.H"
 #include "IOdictionary.H"
+#include "sigFpe.H"
 
 #include "sphSystem.H"
 #include "dropletSet.H"
@@ -58,6 +59,13 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    // While the input is read, a number beyond the range of a double reads
+    // as Inf, which the checks name with its entry, instead of trapping in
+    // OpenFOAM's tokenizer with a stack trace
+    const bool trapFpe = sigFpe::requested();
+    sigFpe::unset();
+
     #include "createTime.H"
     #include "createPolyMesh.H"
 
@@ -69,9 +77,18 @@ int main(int argc, char *argv[])
 
     #include "createFields.H"
 
+    if (trapFpe)
+    {
+        sigFpe::set();
+    }
+
     // A restart from a corrupt state stops here, before anything is written
     const sphRunawayGuard guard(runTime, sphProperties, sph, maxCo);
     guard.check(sph);
+
+    // The function objects are made (and their entries checked) now, not at
+    // the first step, so that a bad entry stops the run before any output
+    runTime.functionObjects().read();
 
     // Nothing was written so far: from here on the run writes its results
     sphTools::removeStaleStaging(runTime);

@@ -4,6 +4,12 @@
 #include "SortableList.H"
 #include "Random.H"
 
+namespace
+{
+    // Default of maxParticles: far beyond a 2-core machine's memory budget
+    const Foam::scalar maxParticlesDefault = 1e8;
+}
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::dropletSet::dropletSet(const dictionary& dict)
@@ -20,7 +26,10 @@ Foam::dropletSet::dropletSet(const dictionary& dict)
     sphTools::checkKeywords
     (
         dict,
-        {"spacing", "particlesPerDrop", "drops", "jitter", "seed"}
+        {
+            "spacing", "particlesPerDrop", "drops", "jitter", "seed",
+            "maxParticles"
+        }
     );
     if (jitter_ < 0 || jitter_ >= 0.5)
     {
@@ -66,6 +75,18 @@ Foam::dropletSet::dropletSet(const dictionary& dict)
 
         centres_[d] = dropDict.get<vector>("centre");
         velocities_[d] = dropDict.get<vector>("velocity");
+        for (const word key : {"centre", "velocity"})
+        {
+            const vector v(key == "centre" ? centres_[d] : velocities_[d]);
+            if (!(cmptMax(cmptMag(v)) < GREAT))
+            {
+                FatalIOErrorInFunction(dropDict)
+                    << "Entry '" << key << "' of drop 'drops/" << names_[d]
+                    << "' in " << dict.name() << " must be finite, but is "
+                    << v << nl
+                    << exit(FatalIOError);
+            }
+        }
 
         const bool hasD = dropDict.found("diameter");
         const bool hasAxes = dropDict.found("semiAxes");
@@ -107,13 +128,26 @@ Foam::dropletSet::dropletSet(const dictionary& dict)
             << exit(FatalIOError);
     }
 
+    // Checked as a scalar: a count beyond the range of a label (1e13) is an
+    // absurd count, not a parse error
+    scalar nPerDrop = 0;
     if (hasDx)
     {
         dx_ = sphTools::getPositive(dict, "spacing");
     }
     else
     {
-        const label N = dict.get<label>("particlesPerDrop");
+        nPerDrop = dict.get<scalar>("particlesPerDrop");
+        if (!(nPerDrop < labelMax) || nPerDrop != std::round(nPerDrop))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'particlesPerDrop' in " << dict.name()
+                << " must be a whole number of particles (at most"
+                << " maxParticles, default " << maxParticlesDefault
+                << "), but is " << nPerDrop << nl
+                << exit(FatalIOError);
+        }
+        const label N = label(nPerDrop);
         if (N <= 0)
         {
             FatalIOErrorInFunction(dict)
@@ -129,6 +163,30 @@ Foam::dropletSet::dropletSet(const dictionary& dict)
         }
         Vmax *= 4.0/3.0*constant::mathematical::pi;
         dx_ = cbrt(Vmax/N);
+    }
+
+    // Refuse an absurd resolution before anything is allocated: the lattice
+    // of each drop holds about its volume over dx^3 particles
+    const scalar maxParticles =
+        sphTools::getPositiveOrDefault
+        (
+            dict, "maxParticles", maxParticlesDefault
+        );
+    scalar nTotal = 0;
+    forAll(semiAxes_, d)
+    {
+        nTotal +=
+            4.0/3.0*constant::mathematical::pi*cmptProduct(semiAxes_[d])
+           /pow3(dx_);
+    }
+    if (!(nTotal <= maxParticles))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << (hasDx ? "spacing" : "particlesPerDrop")
+            << "' in " << dict.name() << " makes about " << nTotal
+            << " particles, more than maxParticles = " << maxParticles
+            << " (an optional entry of the same dictionary)" << nl
+            << exit(FatalIOError);
     }
 
     Info<< "Drops: " << nDrops << ", particle spacing dx = " << dx_ << " m"

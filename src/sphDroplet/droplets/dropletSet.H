@@ -12,6 +12,7 @@ Description
         jitter          0;              // optional: random displacement of
                                         // the lattice points, fraction of dx
         seed            1;              // optional: of the jitter
+        maxParticles    1e8;            // optional: refuse more particles
         drops
         {
             left

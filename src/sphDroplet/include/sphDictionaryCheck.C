@@ -1,5 +1,7 @@
 #include "sphDictionaryCheck.H"
 
+#include <cmath>
+
 void Foam::sphTools::checkKeywords(const dictionary& dict, const wordList& allowed)
 {
     for (const entry& e : dict)
@@ -24,11 +26,11 @@ void Foam::sphTools::checkKeywords(const dictionary& dict, const wordList& allow
 Foam::scalar Foam::sphTools::getPositive(const dictionary& dict, const word& key)
 {
     const scalar value = dict.get<scalar>(key);
-    if (!(value > 0))
+    if (!(value > 0) || !std::isfinite(value))
     {
         FatalIOErrorInFunction(dict)
             << "Entry '" << key << "' in dictionary " << dict.name()
-            << " must be positive, but is " << value << nl
+            << " must be positive and finite, but is " << value << nl
             << exit(FatalIOError);
     }
     return value;

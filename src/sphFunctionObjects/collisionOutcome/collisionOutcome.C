@@ -22,7 +22,14 @@ Foam::functionObjects::collisionOutcome::collisionOutcome
     const dictionary& dict
 )
 :
-    sphFunctionObject(name, runTime, dict, "outcome"),
+    sphFunctionObject
+    (
+        name, runTime, dict, "outcome",
+        {
+            "satelliteMassFraction", "minSatelliteParticles",
+            "mixingThreshold", "penetrationThreshold", "reflexiveMaxB"
+        }
+    ),
     classifier_(dict),
     everTouched_(false),
     everMerged_(false),

@@ -19,7 +19,7 @@ Foam::functionObjects::dropShape::dropShape
     const dictionary& dict
 )
 :
-    sphFunctionObject(name, runTime, dict, "shape")
+    sphFunctionObject(name, runTime, dict, "shape", wordList())
 {
     writeColumns
     (

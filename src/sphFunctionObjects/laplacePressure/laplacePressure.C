@@ -20,7 +20,7 @@ Foam::functionObjects::laplacePressure::laplacePressure
     const dictionary& dict
 )
 :
-    sphFunctionObject(name, runTime, dict, "laplacePressure"),
+    sphFunctionObject(name, runTime, dict, "laplacePressure", {"pFar"}),
     pFar_(dict.getOrDefault<scalar>("pFar", 0))
 {
     writeColumns

@@ -42,7 +42,11 @@ Foam::functionObjects::regionVelocity::regionVelocity
     const dictionary& dict
 )
 :
-    sphFunctionObject(name, runTime, dict, "regionVelocity"),
+    sphFunctionObject
+    (
+        name, runTime, dict, "regionVelocity",
+        {"contactWidth", "interiorFraction", "edgeFraction"}
+    ),
     contactWidth_(dict.getOrDefault<scalar>("contactWidth", -1)),
     interiorFraction_(dict.getOrDefault<scalar>("interiorFraction", 0.5)),
     edgeFraction_(dict.getOrDefault<scalar>("edgeFraction", 0.8))

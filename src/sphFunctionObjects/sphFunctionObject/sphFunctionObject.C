@@ -1,18 +1,42 @@
 #include "sphFunctionObject.H"
 #include "Time.H"
+#include "sphDictionaryCheck.H"
 
 Foam::functionObjects::sphFunctionObject::sphFunctionObject
 (
     const word& name,
     const Time& runTime,
     const dictionary& dict,
-    const word& fileName
+    const word& fileName,
+    const wordList& entries
 )
 :
-    regionFunctionObject(name, runTime, dict),
+    regionFunctionObject(name, runTime, checked(dict, entries)),
     writeFile(obr_, name, fileName, dict),
     cloudName_(dict.getOrDefault<word>("cloud", "sphCloud"))
 {}
+
+
+const Foam::dictionary& Foam::functionObjects::sphFunctionObject::checked
+(
+    const dictionary& dict,
+    const wordList& entries
+)
+{
+    // The controls functionObject, regionFunctionObject, writeFile and
+    // functionObjectList read
+    wordList allowed
+    ({
+        "type", "libs", "functionObjectLibs", "enabled", "log", "region",
+        "timeStart", "timeEnd", "executeControl", "executeInterval",
+        "writeControl", "writeInterval", "outputControl", "outputInterval",
+        "writeToFile", "useUserTime", "writePrecision", "updateHeader",
+        "cloud"
+    });
+    allowed.append(entries);
+    sphTools::checkKeywords(dict, allowed);
+    return dict;
+}
 
 
 bool Foam::functionObjects::sphFunctionObject::read(const dictionary& dict)

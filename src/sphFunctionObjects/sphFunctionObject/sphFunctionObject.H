@@ -13,6 +13,10 @@ Description
         cloud       sphCloud;   // optional, the default
     \endverbatim
 
+    An entry that is neither one of OpenFOAM's function-object controls nor
+    one of the object's own is refused (FatalIOError naming it), before the
+    object writes anything.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef functionObjects_sphFunctionObject_H
@@ -40,6 +44,14 @@ protected:
     //- The registered cloud
     const sphCloudObject& cloud() const;
 
+    //- The dictionary, after checking that it holds only function-object
+    //  controls and the given entries of the object
+    static const dictionary& checked
+    (
+        const dictionary& dict,
+        const wordList& entries
+    );
+
     //- Write the header line of the history file
     void writeColumns(const string& columns);
 
@@ -54,7 +66,8 @@ public:
         const word& name,
         const Time& runTime,
         const dictionary& dict,
-        const word& fileName
+        const word& fileName,
+        const wordList& entries
     );
 
     virtual ~sphFunctionObject() = default;
