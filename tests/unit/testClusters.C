@@ -220,9 +220,20 @@ TEST(clusterAnalysis, ellipsoidSemiAxes)
 
 TEST(collisionRegime, thresholdsAreChecked)
 {
-    EXPECT_THROW
+    sphTest::expectIOError
     (
-        collisionRegime(sphTest::dictFromString("satelliteMassFraction 2;")),
-        Foam::error
+        []
+        {
+            collisionRegime(sphTest::dictFromString("satelliteMassFraction 2;"));
+        },
+        {"'satelliteMassFraction'", "(0, 1)"}
+    );
+    sphTest::expectIOError
+    (
+        []
+        {
+            collisionRegime(sphTest::dictFromString("mixingThreshold -1;"));
+        },
+        {"'mixingThreshold'", "positive"}
     );
 }

@@ -6,8 +6,12 @@
 #include "dictionary.H"
 #include "IStringStream.H"
 #include "Random.H"
+#include "error.H"
 
+#include <gtest/gtest.h>
 #include <ostream>
+#include <string>
+#include <vector>
 
 namespace Foam
 {
@@ -25,6 +29,40 @@ namespace sphTest
 {
 
 using namespace Foam;
+
+//- The message of the FatalIOError (Foam::IOerror) that f throws; a test
+//  failure if f throws another error or none
+template<class F>
+std::string ioErrorOf(const F& f)
+{
+    try
+    {
+        f();
+    }
+    catch (const IOerror& err)
+    {
+        return err.message();
+    }
+    catch (const error& err)
+    {
+        ADD_FAILURE() << "a FatalError, not a FatalIOError: " << err.message();
+        return "";
+    }
+    ADD_FAILURE() << "no error";
+    return "";
+}
+
+//- Expect f to stop with a FatalIOError whose message holds every word
+template<class F>
+void expectIOError(const F& f, const std::vector<std::string>& words)
+{
+    const std::string msg(ioErrorOf(f));
+    for (const std::string& w : words)
+    {
+        EXPECT_NE(msg.find(w), std::string::npos)
+            << "'" << w << "' is not in: " << msg;
+    }
+}
 
 //- Dictionary from text
 inline dictionary dictFromString(const std::string& text)

@@ -10,29 +10,7 @@
 
 using namespace Foam;
 
-namespace
-{
-
-// The message of the IOerror thrown by f, or "" if none was thrown
-template<class F>
-std::string ioErrorOf(const F& f)
-{
-    try
-    {
-        f();
-    }
-    catch (const IOerror& err)
-    {
-        return err.message();
-    }
-    catch (const error& err)
-    {
-        return "error: " + err.message();
-    }
-    return "";
-}
-
-} // End anonymous namespace
+using sphTest::ioErrorOf;
 
 
 TEST(modelSelection, unknownKernelListsValidKernels)
@@ -100,7 +78,7 @@ TEST(modelSelection, missingAndMisspeltEntriesAreNamed)
             sphTest::dictFromString("model Tait; rho0 1000; gamma 7;")
         );
     });
-    EXPECT_NE(msg.find("c0"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("Entry 'c0' not found"), std::string::npos) << msg;
 
     // Misspelt optional entry
     msg = ioErrorOf([]
@@ -110,7 +88,7 @@ TEST(modelSelection, missingAndMisspeltEntriesAreNamed)
             sphTest::dictFromString("model MLS; intervall 10;")
         );
     });
-    EXPECT_NE(msg.find("intervall"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("Unknown entry 'intervall'"), std::string::npos) << msg;
 
     // Out of range
     msg = ioErrorOf([]
@@ -120,7 +98,8 @@ TEST(modelSelection, missingAndMisspeltEntriesAreNamed)
             sphTest::dictFromString("model Tait; rho0 -1; c0 10; gamma 7;")
         );
     });
-    EXPECT_NE(msg.find("rho0"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'rho0'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("positive"), std::string::npos) << msg;
 }
 
 
@@ -155,7 +134,8 @@ TEST(modelSelection, surfaceTensionModels)
             sphTest::dictFromString("surfaceTension { model csf; sigma -1; }")
         );
     });
-    EXPECT_NE(msg.find("sigma"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'sigma'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("must be"), std::string::npos) << msg;
 }
 
 
@@ -238,7 +218,8 @@ TEST(modelSelection, viscosityModels)
             dictFromString("viscosity { model morris; mu -1; }")
         );
     });
-    EXPECT_NE(negative.find("mu"), std::string::npos) << negative;
+    EXPECT_NE(negative.find("'mu'"), std::string::npos) << negative;
+    EXPECT_NE(negative.find("positive"), std::string::npos) << negative;
 
     const std::string misspelt = ioErrorOf([]
     {
@@ -247,5 +228,7 @@ TEST(modelSelection, viscosityModels)
             dictFromString("viscosity { model morris; nu 1e-6; }")
         );
     });
-    EXPECT_NE(misspelt.find("nu"), std::string::npos) << misspelt;
+    EXPECT_NE(misspelt.find("Unknown entry 'nu'"), std::string::npos)
+        << misspelt;
+    EXPECT_NE(misspelt.find("mu"), std::string::npos) << misspelt;
 }

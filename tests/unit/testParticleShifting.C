@@ -3,6 +3,7 @@
 #include "sphSystem.H"
 #include "testHelpers.H"
 #include <gtest/gtest.h>
+#include <utility>
 
 using namespace Foam;
 
@@ -137,26 +138,35 @@ TEST(particleShifting, fieldCorrectionCarriesALinearVelocityField)
 
 TEST(particleShifting, badInputIsRejected)
 {
-    for
-    (
-        const char* bad :
-        {
-            " particleShifting { }",
-            " particleShifting { coefficient -1; }",
-            " particleShifting { coefficient 0.05; threshold 0.1; }"
-        }
-    )
+    // Missing, negative and unknown entries, each named
+    const std::pair<const char*, std::vector<std::string>> bad[] =
     {
-        sphParticles cloud(sphParticles::cube(3, 1e-6, 1000));
-        EXPECT_ANY_THROW
+        {" particleShifting { }", {"'coefficient'", "not found"}},
+        {
+            " particleShifting { coefficient -1; }",
+            {"'coefficient'", "positive"}
+        },
+        {
+            " particleShifting { coefficient 0.05; threshold 0.1; }",
+            {"Unknown entry 'threshold'", "freeSurfaceThreshold"}
+        }
+    };
+    for (const auto& b : bad)
+    {
+        sphTest::expectIOError
         (
-            sphSystem
-            (
-                sphTest::dictFromString(shiftingText(bad)),
-                std::move(cloud),
-                1e-6,
-                bigBox
-            )
-        ) << bad;
+            [&]
+            {
+                sphParticles cloud(sphParticles::cube(3, 1e-6, 1000));
+                sphSystem
+                (
+                    sphTest::dictFromString(shiftingText(b.first)),
+                    std::move(cloud),
+                    1e-6,
+                    bigBox
+                );
+            },
+            b.second
+        );
     }
 }

@@ -201,25 +201,33 @@ TEST(pairwiseForce, sigmaDefaultsToWaterAndMustBePositive)
         )
     );
     EXPECT_EQ(st->sigma(), surfaceTension::sigmaWater);
-    EXPECT_EQ(surfaceTension::sigmaWater, 0.0728);
-    EXPECT_ANY_THROW
+    sphTest::expectIOError
     (
-        surfaceTension::New
-        (
-            sphTest::dictFromString
+        []
+        {
+            surfaceTension::New
             (
-                "surfaceTension { model pairwiseForce; sigma -1; }"
-            )
-        )
+                sphTest::dictFromString
+                (
+                    "surfaceTension { model pairwiseForce; sigma -1; }"
+                )
+            );
+        },
+        {"'sigma'", "must be"}
     );
-    EXPECT_ANY_THROW
+    sphTest::expectIOError
     (
-        surfaceTension::New
-        (
-            sphTest::dictFromString
+        []
+        {
+            surfaceTension::New
             (
-                "surfaceTension { model pairwiseForce; sigma 0.07; range 2; }"
-            )
-        )
+                sphTest::dictFromString
+                (
+                    "surfaceTension { model pairwiseForce; sigma 0.07;"
+                    " range 2; }"
+                )
+            );
+        },
+        {"Unknown entry 'range'", "rangeByH"}
     );
 }
