@@ -35,6 +35,7 @@ endforeach()
 
 # Exact restart with each model switched on in turn
 foreach(variant surfaceTension.none surfaceTension.csf surfaceTension.pairwiseForce
+        surfaceTension.areaEnergy
         viscosity.artificial viscosity.morris viscosity.monaghanCleary
         densityReinitialisation.none densityReinitialisation.summation
         densityReinitialisation.shepard densityReinitialisation.MLS

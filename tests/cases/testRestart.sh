@@ -4,7 +4,7 @@
 #   testRestart.sh            the small collision (MLS, artificial viscosity)
 #   testRestart.sh <variant>  the same with one model switched, run for a
 #                             few dozen steps: surfaceTension.{none,csf,
-#                             pairwiseForce}, viscosity.{artificial,morris,
+#                             pairwiseForce,areaEnergy}, viscosity.{artificial,morris,
 #                             monaghanCleary}, densityReinitialisation.{none,
 #                             summation,shepard,MLS}, particleShifting
 . "$(dirname "$0")/common.sh"
@@ -20,7 +20,7 @@ setUp()
     local set=(foamDictionary "$dir/$S" -entry)
     case "$variant" in
         default) return 0 ;;
-        surfaceTension.none|surfaceTension.csf|surfaceTension.pairwiseForce)
+        surfaceTension.none|surfaceTension.csf|surfaceTension.pairwiseForce|surfaceTension.areaEnergy)
             "${set[@]}" surfaceTension -set "{ model $model; sigma 0.0728; }" ;;
         viscosity.artificial)
             foamDictionary "$dir/$S" -entry artificialViscosity -remove > /dev/null
