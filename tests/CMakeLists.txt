@@ -44,6 +44,13 @@ foreach(variant surfaceTension.none surfaceTension.csf surfaceTension.pairwiseFo
         COMMAND bash ${CASES}/testRestart.sh ${variant})
 endforeach()
 
+# The AddressSanitizer + UBSan build (tests/Alltest builds it): unit tests,
+# and a small case with its restart on two threads
+foreach(mode unit case)
+    add_test(NAME sanitize.${mode}
+        COMMAND bash ${CASES}/testSanitize.sh ${mode})
+endforeach()
+
 # The paper's three runs at reduced resolution: tutorial, particles per drop,
 # end time, regime, least number of satellites. Fragmentation stops at 5 us:
 # at 1000 particles per drop the sheet has torn into two major pieces by
@@ -71,7 +78,7 @@ add_test(NAME case.Validation.inviscidDrop
         --targets growth,energy,radius,removed)
 
 # interFoam (VOF) companion cases and the SPH-VOF cross-check
-foreach(caseTest CollisionCase VofPipeline)
+foreach(caseTest CollisionCase CollisionCaseBadInput VofPipeline)
     add_test(NAME case.${caseTest}
         COMMAND bash ${CASES}/test${caseTest}.sh)
 endforeach()
