@@ -9,12 +9,11 @@ sanDir="$testsDir/../platforms/${WM_OPTIONS%Opt}Debug"
 [ -x "$sanDir/bin/sphUnitTests" ] && [ -x "$sanDir/bin/sphDropletFoam" ] \
     || fail "no sanitizer build in $sanDir (./Allwmake -sanitize)"
 export LD_LIBRARY_PATH="$sanDir/lib:$LD_LIBRARY_PATH"
-# Any report is fatal; OpenFOAM's own start-up allocations are not leaks of
-# the project, so the leak check stays off
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=0:abort_on_error=0"
+# Any report is fatal, leaks at exit included
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 
-reports() { grep -E "ERROR: AddressSanitizer|runtime error:|SUMMARY: (Address|Undefined)" "$@"; }
+reports() { grep -E "ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: (Address|Undefined)" "$@"; }
 
 case "${1:-}" in
 unit)
