@@ -1,5 +1,6 @@
 #include "collisionOutcome.H"
 #include "dropPressure.H"
+#include "ashgrizPoo.H"
 #include "OFstream.H"
 #include "OStringStream.H"
 #include "Time.H"
@@ -249,6 +250,17 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
         << "weberNumber         "
         << defined(sigmaModel > 0 || sigma > 0, par.weber(rho0, sigmaWe))
         << "   // with " << (sigmaModel > 0 ? "sigma" : "sigmaLaplace") << nl
+        << "expectedRegime      "
+        << (
+               sigmaModel > 0 || sigma > 0
+             ? ashgrizPoo::expectedRegimeName
+               (
+                   par.weber(rho0, sigmaWe), par.impactParameter,
+                   par.sizeRatio
+               )
+             : word("undefined")
+           )
+        << ";   // Ashgriz & Poo (1990) at weberNumber" << nl
         << "weberNumberLaplace  " << defined(sigma > 0, par.weber(rho0, sigma))
         << nl
         << "weberNumberPaper    "

@@ -22,7 +22,8 @@ Description
       - postProcessing/<name>/<startTime>/outcome.dat, a time history;
       - postProcessing/<name>/<startTime>/outcome, a summary dictionary that
         foamDictionary reads (rewritten at each write time and at the end):
-        regime, nDrops, nSatellites, weberNumber, reynoldsNumber,
+        regime, expectedRegime (Foam::ashgrizPoo at weberNumber), nDrops,
+        nSatellites, weberNumber, reynoldsNumber,
         ohnesorgeNumber, impactParameter, sizeRatio, sigmaLaplace, pCentre,
         mixingIndex, and more.
 

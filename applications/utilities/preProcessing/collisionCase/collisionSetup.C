@@ -1,0 +1,288 @@
+#include "collisionSetup.H"
+#include "ashgrizPoo.H"
+#include "dimensionSet.H"
+#include "mathematicalConstants.H"
+#include "wordRes.H"
+
+namespace Foam
+{
+
+// Known entries: a misspelt one is an error, not a silent default
+static const wordList topEntries
+({
+    "FoamFile", "liquid", "gas", "diameter", "sizeRatio", "weberNumber",
+    "relativeVelocity", "impactParameter", "initialGap", "endTime",
+    "writeInterval", "vof", "sph", "variables"
+});
+static const wordList liquidEntries({"rho", "mu", "sigma"});
+static const wordList gasEntries({"densityRatio", "viscosityRatio"});
+static const wordList vofEntries
+({
+    "cellsPerRadius", "wedgeAngle", "maxCo", "domain"
+});
+static const wordList sphEntries
+({
+    "particlesPerDrop", "soundSpeedFactor", "soundSpeed", "alpha", "maxCo"
+});
+
+
+static void checkKnown(const dictionary& dict, const wordList& known)
+{
+    for (const entry& e : dict)
+    {
+        if (!known.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "unknown entry '" << e.keyword() << "' in "
+                << dict.name() << nl << "    known entries: "
+                << flatOutput(known) << nl << exit(FatalIOError);
+        }
+    }
+}
+
+
+static const dictionary& subDictOrEmpty
+(
+    const dictionary& dict,
+    const word& key,
+    const wordList& known
+)
+{
+    const dictionary* d = dict.findDict(key);
+    if (d)
+    {
+        checkKnown(*d, known);
+        return *d;
+    }
+    if (dict.found(key))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' in " << dict.name()
+            << " must be a sub-dictionary" << exit(FatalIOError);
+    }
+    return dictionary::null;
+}
+
+
+// A number [units optional, checked] in [lo, hi] (lo excluded when
+// loOpen); a missing entry takes deflt, or is an error when deflt is null
+static scalar number
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    const scalar lo,
+    const bool loOpen,
+    const scalar hi,
+    const scalar* deflt = nullptr
+)
+{
+    const entry* e = dict.findEntry(key, keyType::LITERAL);
+    if (!e)
+    {
+        if (deflt)
+        {
+            return *deflt;
+        }
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' missing in " << dict.name()
+            << exit(FatalIOError);
+    }
+    if (!e->isStream())
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' in " << dict.name()
+            << " must be a number, not a sub-dictionary" << exit(FatalIOError);
+    }
+
+    ITstream& is = e->stream();
+    scalar mult = 1;
+    token t(is);
+    if (t == token::BEGIN_SQR)
+    {
+        is.putBack(t);
+        dimensionSet given(dimless);
+        given.read(is, mult);
+        if (given != dims)
+        {
+            FatalIOErrorInFunction(is)
+                << "entry '" << key << "': units " << given
+                << " where " << dims << " are expected" << exit(FatalIOError);
+        }
+        is >> t;
+    }
+    if (!t.isNumber() || !is.eof())
+    {
+        FatalIOErrorInFunction(is)
+            << "entry '" << key << "': expected one number, got "
+            << e->stream() << exit(FatalIOError);
+    }
+    const scalar x = mult*t.number();
+    if (!std::isfinite(x) || x < lo || (loOpen && x == lo) || x > hi)
+    {
+        FatalIOErrorInFunction(is)
+            << "entry '" << key << "': " << x << " is out of range (must be "
+            << (loOpen ? "> " : ">= ") << lo;
+        if (hi < VGREAT)
+        {
+            FatalIOError<< " and <= " << hi;
+        }
+        FatalIOError<< ")" << exit(FatalIOError);
+    }
+    return x;
+}
+
+
+static label integer
+(
+    const dictionary& dict,
+    const word& key,
+    const label lo,
+    const label hi,
+    const label deflt
+)
+{
+    const scalar d(deflt);
+    const scalar x = number(dict, key, dimless, lo, false, hi, &d);
+    if (x != std::round(x))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' in " << dict.name() << ": " << x
+            << " is not an integer" << exit(FatalIOError);
+    }
+    return label(x);
+}
+
+
+// Exactly one (or, with atMostOne, at most one) of two entries
+static bool eitherOf
+(
+    const dictionary& dict,
+    const word& a,
+    const word& b,
+    const bool atMostOne = false
+)
+{
+    const bool hasA = dict.found(a, keyType::LITERAL);
+    const bool hasB = dict.found(b, keyType::LITERAL);
+    if ((hasA && hasB) || (!atMostOne && !hasA && !hasB))
+    {
+        FatalIOErrorInFunction(dict)
+            << "give " << (atMostOne ? "at most" : "exactly") << " one of the"
+            << " entries '" << a << "' and '" << b << "' in " << dict.name()
+            << exit(FatalIOError);
+    }
+    return hasA;
+}
+
+} // End namespace Foam
+
+
+Foam::collisionSetup::collisionSetup(const dictionary& dict)
+:
+    params(1, 1, 0, 0, 0, 1)
+{
+    checkKnown(dict, topEntries);
+    const dictionary& liquid = dict.subDict("liquid");
+    const dictionary& gas = dict.subDict("gas");
+    checkKnown(liquid, liquidEntries);
+    checkKnown(gas, gasEntries);
+    const dictionary& vof = subDictOrEmpty(dict, "vof", vofEntries);
+    const dictionary& sph = subDictOrEmpty(dict, "sph", sphEntries);
+
+    rho = number(liquid, "rho", dimDensity, 0, true, VGREAT);
+    mu = number(liquid, "mu", dimDynamicViscosity, 0, true, VGREAT);
+    sigma = number(liquid, "sigma", dimForce/dimLength, 0, true, VGREAT);
+    densityRatio = number(gas, "densityRatio", dimless, 0, true, 1e-3);
+    viscosityRatio = number(gas, "viscosityRatio", dimless, 0, true, 1);
+
+    D = number(dict, "diameter", dimLength, 0, true, VGREAT);
+    const scalar one = 1, zero = 0, tenth = 0.1;
+    sizeRatio = number(dict, "sizeRatio", dimless, 0, true, 1, &one);
+    B = number(dict, "impactParameter", dimless, 0, false, 0.95, &zero);
+    Ds = sizeRatio*D;
+    if (eitherOf(dict, "weberNumber", "relativeVelocity"))
+    {
+        We = number(dict, "weberNumber", dimless, 0, true, VGREAT);
+        V = collisionParameters::weberVelocity(We, rho, sigma, Ds);
+    }
+    else
+    {
+        V = number(dict, "relativeVelocity", dimVelocity, 0, true, VGREAT);
+        We = rho*sqr(V)*Ds/sigma;
+    }
+    gap = number(dict, "initialGap", dimless, 0, true, 1, &tenth);
+    endTime = number(dict, "endTime", dimTime, 0, true, VGREAT);
+    writeInterval = number(dict, "writeInterval", dimTime, 0, true, endTime);
+
+    cellsPerRadius = integer(vof, "cellsPerRadius", 3, 200, 15);
+    const scalar five = 5, co = 0.3;
+    wedgeAngle = number(vof, "wedgeAngle", dimless, 0, true, 10, &five);
+    vofMaxCo = number(vof, "maxCo", dimless, 0, true, 1, &co);
+
+    headOn = (B == 0);
+    domain = headOn ? vector(6, 3.5, 3.5) : vector(6, 3, 2);
+    if (vof.found("domain"))
+    {
+        domain = vof.get<vector>("domain");
+        if (cmptMin(domain) < 1.5)
+        {
+            FatalIOErrorInFunction(vof)
+                << "entry 'domain' in " << vof.name() << ": every half-length"
+                << " must be >= 1.5 radii of the larger drop, not " << domain
+                << exit(FatalIOError);
+        }
+    }
+
+    particlesPerDrop = integer(sph, "particlesPerDrop", 10, 10000000, 1000);
+    if (eitherOf(sph, "soundSpeed", "soundSpeedFactor", true))
+    {
+        c0 = number(sph, "soundSpeed", dimVelocity, 0, true, VGREAT);
+    }
+    else
+    {
+        const scalar ten = 10;
+        c0 = number(sph, "soundSpeedFactor", dimless, 1, false, VGREAT, &ten)*V;
+    }
+    const scalar alpha = 0.05;
+    sphAlpha = number(sph, "alpha", dimless, 0, false, 1, &alpha);
+    sphMaxCo = number(sph, "maxCo", dimless, 0, true, 1, &co);
+
+    dx = Ds/2/cellsPerRadius;
+    sphSpacing =
+        D*Foam::cbrt(constant::mathematical::pi/6/particlesPerDrop);
+    params = collisionParameters(D, sizeRatio, V, B, gap, rho);
+}
+
+
+Foam::scalar Foam::collisionSetup::capillaryDeltaT() const
+{
+    const scalar rhoAvg = 0.5*rho*(1 + densityRatio);
+    return Foam::sqrt
+    (
+        rhoAvg*pow3(dx)/(constant::mathematical::twoPi*sigma)
+    );
+}
+
+
+Foam::dictionary Foam::collisionSetup::parametersDict() const
+{
+    dictionary d;
+    d.add("weberNumber", We);
+    d.add("relativeVelocity", V);
+    d.add("impactParameter", B);
+    d.add("sizeRatio", sizeRatio);
+    d.add("diameter", D);
+    d.add("diameterSmall", Ds);
+    d.add("ohnesorgeNumber", ohnesorge());
+    d.add("reynoldsNumber", reynolds());
+    d.add("weberReflexive", ashgrizPoo::reflexiveWeber(B, sizeRatio));
+    d.add("weberStretching", ashgrizPoo::stretchingWeber(B, sizeRatio));
+    d.add("expectedRegime", ashgrizPoo::expectedRegimeName(We, B, sizeRatio));
+    d.add("headOn", word(headOn ? "true" : "false"));
+    d.add("vofCellSize", dx);
+    d.add("vofVolumeScale", volumeScale());
+    d.add("sphSpacing", sphSpacing);
+    d.add("sphSoundSpeed", c0);
+    return d;
+}
