@@ -20,7 +20,7 @@ foamDictionary "$d" -entry vof/cellsPerRadius -set 10 > /dev/null
 foamDictionary "$d" -entry endTime -set 4e-4 > /dev/null
 foamDictionary "$d" -entry writeInterval -set 1e-4 > /dev/null
 
-"$top/applications/utilities/preProcessing/collisionCase/collisionCase" -vof-only \
+collisionCase -vof-only \
     "$d" "$root/case" > "$root/log.collisionCase" 2>&1 \
     || { cat "$root/log.collisionCase"; fail "collisionCase"; }
 "$root/case/vof/Allrun" || fail "the VOF pipeline (vof/Allrun)"
@@ -33,7 +33,7 @@ grep -q "Determined .* disconnected regions" "$v/log.interFoam" \
     || fail "no regionSizeDistribution output in log.interFoam"
 ls "$v"/VTK/*.vtm > /dev/null 2>&1 || fail "no foamToVTK output"
 
-"$top/applications/utilities/postProcessing/sphVofCompare" "$root/case" \
+sphVofCompare "$root/case" \
     > "$root/log.sphVofCompare" 2>&1 \
     || { cat "$root/log.sphVofCompare"; fail "sphVofCompare"; }
 for f in comparison.md history.dat summary.json nDrops.png extents.png
