@@ -62,12 +62,15 @@ add_test(NAME case.Regime.fragmentation
 add_test(NAME case.Regime.flocculation
     COMMAND bash ${CASES}/testTutorialRegime.sh flocculation 250 1e-03 flocculation)
 
-# Validation cases of the physical models, quick modes
+# Validation cases of the physical models and the interFoam tutorials, quick
+# modes, each run from a copy outside the repository as a user runs it
+foreach(validation conservation oscillatingDrop)
+    add_test(NAME case.Validation.${validation}
+        COMMAND bash ${CASES}/testTutorialCopy.sh
+            sphDropletFoam/validation/${validation} --quick)
+endforeach()
+# checkConvergence loads checkLaplace from ../staticDrop: not yet from a copy
 set(VALIDATION ${CMAKE_CURRENT_SOURCE_DIR}/../tutorials/sphDropletFoam/validation)
-add_test(NAME case.Validation.conservation
-    COMMAND bash ${VALIDATION}/conservation/Allrun --quick)
-add_test(NAME case.Validation.oscillatingDrop
-    COMMAND bash ${VALIDATION}/oscillatingDrop/Allrun --quick)
 add_test(NAME case.Validation.convergence
     COMMAND bash ${VALIDATION}/convergence/Allrun --quick)
 # The pairwise force over 20 capillary times without dissipation: energy
@@ -76,6 +79,10 @@ add_test(NAME case.Validation.convergence
 add_test(NAME case.Validation.inviscidDrop
     COMMAND bash ${VALIDATION}/inviscidDrop/Allrun --quick
         --targets growth,energy,radius,removed)
+foreach(tutorial headOnCollision offCentreCollision)
+    add_test(NAME case.Tutorial.${tutorial}
+        COMMAND bash ${CASES}/testTutorialCopy.sh interFoam/${tutorial} --quick)
+endforeach()
 
 # interFoam (VOF) companion cases and the SPH-VOF cross-check
 foreach(caseTest CollisionCase CollisionCaseBadInput VofPipeline)

@@ -15,7 +15,8 @@ Description
         (axisymmetric) for a head-on collision, a half domain with the
         symmetry plane z = 0 for an off-centre one; with Allrun;
       - <outDir>/collisionDict: the dictionary as read (#include and
-        variables expanded), and <outDir>/collisionParameters: We, Re, Oh,
+        variables expanded; unless it is the input itself), and
+        <outDir>/collisionParameters: We, Re, Oh,
         Ashgriz & Poo's boundaries and expected regime and the resolution of
         both cases, which sphVofCompare reads.
 
@@ -139,10 +140,16 @@ int main(int argc, char *argv[])
         rmDir(out/p, true);
         mv(tmp/p, out/p);
     }
-    for (const word f : {"collisionDict", "collisionParameters"})
+    // The input itself, when it is <outDir>/collisionDict, keeps its own
+    // form and comments
+    fileName in(dictPath), copy(out/"collisionDict");
+    in.toAbsolute().clean();
+    copy.toAbsolute().clean();
+    if (in != copy)
     {
-        mv(tmp/f, out/f);
+        mv(tmp/"collisionDict", out/"collisionDict");
     }
+    mv(tmp/"collisionParameters", out/"collisionParameters");
     rmDir(tmp, true);
 
     Sout.precision(4);
