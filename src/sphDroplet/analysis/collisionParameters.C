@@ -37,6 +37,7 @@ Foam::collisionParameters::collisionParameters
     if (relativeVelocity > VSMALL)
     {
         const vector e(Ur/relativeVelocity);
+        axis = e;
         const vector perp(dc - (dc & e)*e);
         impactParameter = 2*mag(perp)/(dSmall + dLarge);
     }

@@ -43,6 +43,9 @@ struct collisionParameters
     //- Gap between the surfaces along x at t = 0, in smaller diameters
     scalar gap = 0;
 
+    //- Direction of the relative velocity (the collision axis)
+    vector axis = vector(1, 0, 0);
+
     //- Contact plane at t = 0, its normal and velocity
     point planePoint = Zero;
     vector planeNormal = vector(1, 0, 0);

@@ -61,7 +61,7 @@ Foam::collisionRegime::counts Foam::collisionRegime::count
     counts c;
     for (const sphCluster& cl : clusters)
     {
-        if (cl.mass >= satelliteMassFraction_*smallestDropMass)
+        if (isDrop(cl, smallestDropMass))
         {
             ++c.nDrops;
         }

@@ -93,6 +93,12 @@ public:
     //- Construct from the thresholds (all optional)
     explicit collisionRegime(const dictionary& dict);
 
+    //- Is a cluster a (major) drop, not a satellite or a stray?
+    bool isDrop(const sphCluster& cl, const scalar smallestDropMass) const
+    {
+        return cl.mass >= satelliteMassFraction_*smallestDropMass;
+    }
+
     //- Major drops, satellites and strays among the clusters
     counts count
     (

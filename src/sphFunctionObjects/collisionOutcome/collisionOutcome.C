@@ -47,7 +47,8 @@ Foam::functionObjects::collisionOutcome::collisionOutcome
     writeColumns
     (
         "Time nClusters nDrops nSatellites nStrays mixing0 mixing1 "
-        "regime a1 b1 c1 massFraction1 pCentre1 penetration"
+        "regime a1 b1 c1 massFraction1 pCentre1 penetration axialExtent "
+        "radialExtent"
     );
 }
 
@@ -147,6 +148,40 @@ bool Foam::functionObjects::collisionOutcome::execute()
         radii_.append(dropPressure::clusterRadius(c, ca.clusterOf(), 0));
     }
 
+    // Extents of the liquid in major drops, as sphVofCompare measures the
+    // VOF side: along the collision axis, and twice the largest distance
+    // from the parallel axis through their centroid, each plus one spacing
+    const vector& e = par.axis;
+    const labelList& clusterOf = ca.clusterOf();
+    scalar lo = GREAT, hi = -GREAT, mMajor = 0;
+    vector mx = Zero;
+    forAll(c.x, i)
+    {
+        if (classifier_.isDrop(clusters[clusterOf[i]], smallest))
+        {
+            lo = min(lo, c.x[i] & e);
+            hi = max(hi, c.x[i] & e);
+            mMajor += c.mass[i];
+            mx += c.mass[i]*c.x[i];
+        }
+    }
+    scalar axial = 0, radial = 0;
+    if (mMajor > 0)
+    {
+        const point centroid(mx/mMajor);
+        scalar r2 = 0;
+        forAll(c.x, i)
+        {
+            if (classifier_.isDrop(clusters[clusterOf[i]], smallest))
+            {
+                const vector d(c.x[i] - centroid);
+                r2 = max(r2, magSqr(d - (d & e)*e));
+            }
+        }
+        axial = hi - lo + obj.drops().dx();
+        radial = 2*Foam::sqrt(r2) + obj.drops().dx();
+    }
+
     const sphCluster& big = clusters[0];
     file()
         << t << tab << clusters.size() << tab << counts_.nDrops << tab
@@ -154,7 +189,7 @@ bool Foam::functionObjects::collisionOutcome::execute()
         << mixing0_ << tab << mixing1_ << tab << regime_ << tab
         << big.semiAxes.x() << tab << big.semiAxes.y() << tab
         << big.semiAxes.z() << tab << big.mass/sum(par.dropMass) << tab
-        << pc << tab << penetration_ << endl;
+        << pc << tab << penetration_ << tab << axial << tab << radial << endl;
 
     Log << type() << " " << name() << ": " << regime_ << ", "
         << counts_.nDrops << " drops, " << counts_.nSatellites

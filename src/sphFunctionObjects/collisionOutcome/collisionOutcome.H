@@ -19,7 +19,10 @@ Description
         fragmentation, bouncing, reflexive or stretching separation).
 
     Output:
-      - postProcessing/<name>/<startTime>/outcome.dat, a time history;
+      - postProcessing/<name>/<startTime>/outcome.dat, a time history,
+        with the extents of the liquid in major drops along the collision
+        axis and across it (twice the largest distance from the parallel
+        axis through their centroid), each plus one particle spacing;
       - postProcessing/<name>/<startTime>/outcome, a summary dictionary that
         foamDictionary reads (rewritten at each write time and at the end):
         regime, expectedRegime (Foam::ashgrizPoo at weberNumber), nDrops,
