@@ -1,27 +1,10 @@
 """Compare two ascii sphCloud time folders field by field:
    compareClouds.py <timeDirA> <timeDirB> <relTol>"""
 import sys
+
 import numpy as np
 
-
-def readList(path):
-    """Entries of an OpenFOAM ascii list file (scalars, labels, vectors or
-    positions records), as a 2D array."""
-    with open(path) as f:
-        text = f.read()
-    body = text[text.index("}", text.index("FoamFile")) + 1:]
-    lines = [l.strip() for l in body.splitlines()]
-    lines = [l for l in lines if l and not l.startswith("//")]
-    if "{" in lines[0]:
-        # uniform list: N{value}
-        n, v = lines[0].rstrip(";").split("{")
-        return np.full((int(n), 1), float(v.rstrip("}")))
-    n = int(lines[0])
-    assert lines[1] == "(", path
-    rows = []
-    for l in lines[2:2 + n]:
-        rows.append([float(v) for v in l.replace("(", " ").replace(")", " ").split()])
-    return np.array(rows)
+from sphFoam.fields import readList
 
 
 a, b, tol = sys.argv[1], sys.argv[2], float(sys.argv[3])

@@ -51,10 +51,9 @@ value() { foamDictionary "$o" -entry "$1" -value; }
 [ "$(value relativeVelocity)" = 2 ] || fail "relative velocity"
 
 $PYTHON - "$o" "$dir/postProcessing" <<'PYEOF' || fail "Laplace pressure or shape"
-import re, sys, numpy as np
-text = open(sys.argv[1]).read()
-get = lambda k: float(re.search(r"^%s\s+(\S+);" % k, text, re.M).group(1))
-pc, R, sigma, sigmaP, We, WeP = (get(k) for k in
+import sys, numpy as np
+from sphFoam import foamDict
+pc, R, sigma, sigmaP, We, WeP = (foamDict.scalar(sys.argv[1], k) for k in
     ("pCentre", "dropRadius", "sigmaLaplace", "sigmaPaper", "weberNumber",
      "weberNumberPaper"))
 print("  pCentre %.4g Pa, R %.4g m, sigma %.4g (eq. 21: %.4g) N/m, We %.4g (eq. 21: %.4g)"

@@ -268,6 +268,12 @@ Foam::scalar Foam::collisionSetup::capillaryDeltaT() const
 Foam::dictionary Foam::collisionSetup::parametersDict() const
 {
     dictionary d;
+    d.add("rho", rho);
+    d.add("mu", mu);
+    d.add("sigma", sigma);
+    d.add("densityRatio", densityRatio);
+    d.add("viscosityRatio", viscosityRatio);
+    d.add("writeInterval", writeInterval);
     d.add("weberNumber", We);
     d.add("relativeVelocity", V);
     d.add("impactParameter", B);
@@ -280,9 +286,13 @@ Foam::dictionary Foam::collisionSetup::parametersDict() const
     d.add("weberStretching", ashgrizPoo::stretchingWeber(B, sizeRatio));
     d.add("expectedRegime", ashgrizPoo::expectedRegimeName(We, B, sizeRatio));
     d.add("headOn", word(headOn ? "true" : "false"));
+    d.add("vofCellsPerRadius", cellsPerRadius);
+    d.add("vofWedgeAngle", wedgeAngle);
+    d.add("vofDomain", domain);
     d.add("vofCellSize", dx);
     d.add("vofVolumeScale", volumeScale());
     d.add("sphSpacing", sphSpacing);
+    d.add("sphParticlesPerDrop", particlesPerDrop);
     d.add("sphSoundSpeed", c0);
     return d;
 }

@@ -1,0 +1,12 @@
+"""sphFoam: the Python side of sphDropletFoam's tools.
+
+Modules:
+    foamDict   entries of OpenFOAM dictionaries, read by foamDictionary
+    fields     the ascii lists the solvers write (lagrangian clouds, volume
+               fields, mesh lists) and the function objects' .dat tables
+    collision  a collision case of collisionCase: its parameters, and the
+               drop counts and extents of both methods
+
+etc/bashrc puts the folder above this package on PYTHONPATH, so scripts
+simply `import sphFoam` (Debian's python3 with numpy).
+"""

@@ -1,0 +1,86 @@
+"""The ascii lists that sphDropletFoam and interFoam write, and the
+function objects' .dat tables.
+
+A list file is the FoamFile header and then either N ( ... ) of scalars,
+vectors (x y z) or cloud positions ((x y z) cell), or the uniform N{value};
+a volume field holds such a list as its internalField."""
+import os
+
+import numpy as np
+
+
+def _afterHeader(text):
+    return text[text.index("}", text.index("FoamFile")) + 1:]
+
+
+def _list(body, path):
+    """The values of the first list of body: an (N,) or (N, k) array"""
+    head, _, rest = body.partition("(")
+    if "{" in head:
+        # uniform: N{value}
+        n, v = body.split("{", 1)
+        v = np.array(v.split("}")[0].strip("() ").split(), dtype=float)
+        n = int(n.split()[-1])
+        return np.tile(v, (n, 1)) if len(v) > 1 else np.full(n, v[0])
+    n = int(head.split()[-1])
+    end = rest.find("\n)")
+    vals = np.array(rest[:end if end >= 0 else len(rest)]
+                    .replace("(", " ").replace(")", " ").split(), dtype=float)
+    if n and len(vals) % n:
+        raise ValueError("%s: %d values for %d entries" % (path, len(vals), n))
+    return vals.reshape(n, -1) if n and len(vals) > n else vals
+
+
+def readList(path):
+    """A lagrangian field or a mesh list (owner, neighbour)"""
+    with open(path) as f:
+        return _list(_afterHeader(f.read()), path)
+
+
+def readInternalField(path):
+    """The internalField of an ascii volume field (nonuniform)"""
+    with open(path) as f:
+        body = _afterHeader(f.read())
+    body = body[body.index("internalField") + len("internalField"):]
+    kind = body.split()[0]
+    if kind != "nonuniform":
+        raise ValueError("%s: internalField is %s" % (path, kind))
+    return _list(body[body.index("List<"):].split(">", 1)[1], path)
+
+
+def positions(path):
+    """The points of a cloud's positions file (the cell of each is dropped)"""
+    p = readList(path)
+    return p[:, :3] if p.ndim == 2 else p.reshape(-1, 3)
+
+
+def timeDirs(case):
+    """[(time, folder name)] of the time folders of a case, in order"""
+    out = []
+    for d in os.listdir(case):
+        try:
+            t = float(d)
+        except ValueError:
+            continue
+        if os.path.isdir(os.path.join(case, d)):
+            out.append((t, d))
+    return sorted(out)
+
+
+def lastTime(case):
+    """The folder of the latest time after 0"""
+    return [d for t, d in timeDirs(case) if t > 0][-1]
+
+
+def cloudField(case, field, time=None):
+    """A field of lagrangian/sphCloud at a time folder (default: the last);
+    positions as (N, 3) points"""
+    path = os.path.join(case, time or lastTime(case), "lagrangian",
+                        "sphCloud", field)
+    return positions(path) if field == "positions" else readList(path)
+
+
+def table(path, usecols=None):
+    """A function object's .dat table (comment lines start with #); usecols
+    picks numeric columns of a table that also holds words"""
+    return np.loadtxt(path, comments="#", ndmin=2, usecols=usecols)

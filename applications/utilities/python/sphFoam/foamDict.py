@@ -1,0 +1,51 @@
+"""Entries of OpenFOAM dictionaries, read by OpenFOAM's own foamDictionary
+(so #include, $variables and nested sub-dictionaries are read as the
+solvers read them). Scoped names use '/': equationOfState/rho0."""
+import subprocess
+
+
+class FoamDictError(Exception):
+    """An entry that is missing or of the wrong kind; the message names the
+    file and the entry."""
+
+
+def entry(path, name, default=None):
+    """The value of an entry as text (None or default if it is missing
+    and a default is given)"""
+    r = subprocess.run(
+        ["foamDictionary", "-precision", "17", "-entry", name, "-value",
+         str(path)], capture_output=True, text=True)
+    if r.returncode != 0:
+        if default is not None:
+            return default
+        raise FoamDictError("%s: entry '%s': %s" % (
+            path, name, " ".join(r.stderr.split()[-12:]) or "not found"))
+    return r.stdout.strip()
+
+
+def found(path, name):
+    return subprocess.run(
+        ["foamDictionary", "-entry", name, str(path)],
+        capture_output=True).returncode == 0
+
+
+def scalar(path, name, default=None):
+    text = entry(path, name, None if default is None else str(default))
+    try:
+        return float(text)
+    except ValueError:
+        raise FoamDictError("%s: entry '%s': '%s' is not a number"
+                            % (path, name, text))
+
+
+def vector(path, name):
+    text = entry(path, name)
+    parts = text.strip("() ").split()
+    if not (text.startswith("(") and len(parts) == 3):
+        raise FoamDictError("%s: entry '%s': '%s' is not a vector"
+                            % (path, name, text))
+    return [float(x) for x in parts]
+
+
+def word(path, name, default=None):
+    return entry(path, name, default)
