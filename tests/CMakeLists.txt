@@ -85,7 +85,10 @@ foreach(tutorial headOnCollision offCentreCollision)
 endforeach()
 
 # interFoam (VOF) companion cases and the SPH-VOF cross-check
-foreach(caseTest CollisionCase CollisionCaseBadInput VofPipeline)
+foreach(caseTest CollisionCase CollisionCaseBadInput VofPipeline ExpectedRegime)
     add_test(NAME case.${caseTest}
         COMMAND bash ${CASES}/test${caseTest}.sh)
 endforeach()
+
+# The Python files: compile, pyflakes, the sphFoam package importable
+add_test(NAME case.Python COMMAND bash ${CASES}/testPython.sh)
