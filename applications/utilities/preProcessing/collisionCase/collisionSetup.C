@@ -41,24 +41,28 @@ static void checkKnown(const dictionary& dict, const wordList& known)
 }
 
 
-static const dictionary& subDictOrEmpty
+// A sub-dictionary of known entries; an empty one if it is optional and
+// missing
+static const dictionary& subDictOf
 (
     const dictionary& dict,
     const word& key,
-    const wordList& known
+    const wordList& known,
+    const bool optional
 )
 {
-    const dictionary* d = dict.findDict(key);
+    const dictionary* d = dict.findDict(key, keyType::LITERAL);
     if (d)
     {
         checkKnown(*d, known);
         return *d;
     }
-    if (dict.found(key))
+    if (dict.found(key, keyType::LITERAL) || !optional)
     {
         FatalIOErrorInFunction(dict)
             << "entry '" << key << "' in " << dict.name()
-            << " must be a sub-dictionary" << exit(FatalIOError);
+            << (dict.found(key) ? " must be a sub-dictionary" : " missing")
+            << exit(FatalIOError);
     }
     return dictionary::null;
 }
@@ -183,12 +187,10 @@ Foam::collisionSetup::collisionSetup(const dictionary& dict)
     params(1, 1, 0, 0, 0, 1)
 {
     checkKnown(dict, topEntries);
-    const dictionary& liquid = dict.subDict("liquid");
-    const dictionary& gas = dict.subDict("gas");
-    checkKnown(liquid, liquidEntries);
-    checkKnown(gas, gasEntries);
-    const dictionary& vof = subDictOrEmpty(dict, "vof", vofEntries);
-    const dictionary& sph = subDictOrEmpty(dict, "sph", sphEntries);
+    const dictionary& liquid = subDictOf(dict, "liquid", liquidEntries, false);
+    const dictionary& gas = subDictOf(dict, "gas", gasEntries, false);
+    const dictionary& vof = subDictOf(dict, "vof", vofEntries, true);
+    const dictionary& sph = subDictOf(dict, "sph", sphEntries, true);
 
     rho = number(liquid, "rho", dimDensity, 0, true, VGREAT);
     mu = number(liquid, "mu", dimDynamicViscosity, 0, true, VGREAT);
@@ -213,7 +215,14 @@ Foam::collisionSetup::collisionSetup(const dictionary& dict)
     }
     gap = number(dict, "initialGap", dimless, 0, true, 1, &tenth);
     endTime = number(dict, "endTime", dimTime, 0, true, VGREAT);
-    writeInterval = number(dict, "writeInterval", dimTime, 0, true, endTime);
+    writeInterval = number(dict, "writeInterval", dimTime, 0, true, VGREAT);
+    if (writeInterval > endTime)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'writeInterval' in " << dict.name() << ": "
+            << writeInterval << " is larger than endTime " << endTime
+            << exit(FatalIOError);
+    }
 
     cellsPerRadius = integer(vof, "cellsPerRadius", 3, 200, 15);
     const scalar five = 5, co = 0.3;
