@@ -6,7 +6,8 @@ Namespace
 
 Description
     The regime boundaries of binary water-drop collisions of Ashgriz & Poo
-    (1990, J. Fluid Mech. 221), in their conventions: We = rho V^2 d_s/sigma
+    (1990, J. Fluid Mech. 221; doc/validation.md, section 2), in their
+    conventions: We = rho V^2 d_s/sigma
     (V the relative velocity, d_s the smaller diameter), size ratio
     Delta = d_s/d_l and impact parameter B = 2X/(d_s + d_l).
 
@@ -38,8 +39,7 @@ Description
     coalescence, reflexiveSeparation and stretchingSeparation (stretching
     wins where both are exceeded, as in the paper's regime map).
 
-SourceFiles
-    ashgrizPoo.C
+    The functions are inline, here: a few lines each.
 
 \*---------------------------------------------------------------------------*/
 
@@ -54,13 +54,13 @@ namespace ashgrizPoo
 {
 
 //- We above which reflexive separation occurs (VGREAT: none)
-scalar reflexiveWeber(const scalar B, const scalar sizeRatio = 1);
+inline scalar reflexiveWeber(const scalar B, const scalar sizeRatio = 1);
 
 //- We above which stretching separation occurs (VGREAT: none)
-scalar stretchingWeber(const scalar B, const scalar sizeRatio = 1);
+inline scalar stretchingWeber(const scalar B, const scalar sizeRatio = 1);
 
 //- The regime the boundaries predict for a water collision
-collisionRegime::regime expectedRegime
+inline collisionRegime::regime expectedRegime
 (
     const scalar We,
     const scalar B,
@@ -80,5 +80,81 @@ inline word expectedRegimeName
 
 } // End namespace ashgrizPoo
 } // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * * Definitions * * * * * * * * * * * * * * //
+
+inline Foam::scalar Foam::ashgrizPoo::reflexiveWeber
+(
+    const scalar B,
+    const scalar sizeRatio
+)
+{
+    const scalar D = sizeRatio;
+    const scalar xi = 0.5*B*(1 + D);
+    if (xi >= 1)
+    {
+        return VGREAT;
+    }
+    const scalar eta1 = 2*sqr(1 - xi)*Foam::sqrt(1 - sqr(xi)) - 1;
+    const scalar eta2 =
+        2*sqr(D - xi)*Foam::sqrt(max(sqr(D) - sqr(xi), 0)) - pow3(D);
+    const scalar den = pow6(D)*eta1 + eta2;
+    if (den <= 0)
+    {
+        return VGREAT;
+    }
+    return
+        3*(7*Foam::pow(1 + pow3(D), 2.0/3.0) - 4*(1 + sqr(D)))*D
+       *sqr(1 + pow3(D))/den;
+}
+
+
+inline Foam::scalar Foam::ashgrizPoo::stretchingWeber
+(
+    const scalar B,
+    const scalar sizeRatio
+)
+{
+    const scalar D = sizeRatio;
+    const scalar tau = (1 - B)*(1 + D);
+    const scalar phiS =
+        tau > 1
+      ? 1 - sqr(2 - tau)*(1 + tau)/4
+      : sqr(tau)*(3 - tau)/4;
+    const scalar phiL =
+        tau > D
+      ? 1 - sqr(2*D - tau)*(D + tau)/(4*pow3(D))
+      : sqr(tau)*(3*D - tau)/(4*pow3(D));
+    const scalar den =
+        sqr(D)*((1 + pow3(D)) - (1 - sqr(B))*(phiS + pow3(D)*phiL));
+    if (den <= 0)
+    {
+        return VGREAT;
+    }
+    return
+        4*sqr(1 + pow3(D))
+       *Foam::sqrt(3*(1 + D)*(1 - B)*(pow3(D)*phiS + phiL))/den;
+}
+
+
+inline Foam::collisionRegime::regime Foam::ashgrizPoo::expectedRegime
+(
+    const scalar We,
+    const scalar B,
+    const scalar sizeRatio
+)
+{
+    if (B > 0 && We > stretchingWeber(B, sizeRatio))
+    {
+        return collisionRegime::regime::stretchingSeparation;
+    }
+    if (We > reflexiveWeber(B, sizeRatio))
+    {
+        return collisionRegime::regime::reflexiveSeparation;
+    }
+    return collisionRegime::regime::coalescence;
+}
+
 
 #endif
