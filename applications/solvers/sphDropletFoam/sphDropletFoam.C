@@ -112,7 +112,14 @@ int main(int argc, char *argv[])
 
         ++runTime;
 
-        sph.evolve(runTime.deltaTValue());
+        // Kick-drift-kick leapfrog
+        const scalar dt = runTime.deltaTValue();
+        sph.kick(0.5*dt);           // U, e, rho: half a step, the last rates
+        sph.drift(dt);              // x: a step with the XSPH velocity
+        sph.searchNeighbours();     // leave the domain, bin and sort, shift
+        sph.computeRates(0.5*dt);   // rates of the end-of-step prediction
+        sph.kick(0.5*dt);           // U, e, rho: the second half
+        sph.endStep();              // density re-initialisation when due
 
         // A runaway stops before this state reaches a file
         guard.check(sph);
@@ -123,76 +130,12 @@ int main(int argc, char *argv[])
 
         if (writing)
         {
-            // Particles in the bounding box but in no cell have left the mesh
-            auto findCells = [&]()
-            {
-                labelList cells(sph.cloud().size());
-                forAll(cells, i)
-                {
-                    cells[i] = mesh.findCell(sph.cloud().x[i]);
-                }
-                return cells;
-            };
-            labelList cells(findCells());
-            boolList inMesh(cells.size());
-            forAll(cells, i)
-            {
-                inMesh[i] = (cells[i] >= 0);
-            }
-            if (sph.removeParticles(inMesh, "that left the mesh"))
-            {
-                // Removal reorders the cloud
-                cells = findCells();
-                guard.check(sph);
-            }
-
-            const scalarField p(sph.pressure());
-            cloudIO.write
-            (
-                sph.cloud(),
-                p,
-                cells,
-                sph.stepIndex(),
-                runTime.deltaTValue()
-            );
-            vtkWriter.write(sph.cloud(), p);
-
-            // What Time::write writes besides uniform/time (which the cloud
-            // writer staged), in place
-            runTime.objectRegistry::writeObject
-            (
-                runTime.writeFormat(),
-                IOstream::currentVersion,
-                runTime.writeCompression(),
-                true
-            );
+            #include "writeFields.H"
         }
 
         if (logging)
         {
-            history.write(sph.cloud(), sph.surfaceEnergy());
-
-            const scalar elapsed =
-                std::chrono::duration<double>
-                (
-                    std::chrono::steady_clock::now() - wallStart
-                ).count();
-            const scalar done =
-                (runTime.value() - startTime)/max(endTime - startTime, SMALL);
-            const scalar left =
-                done > 0 ? elapsed*(1 - done)/done : 0;
-
-            Info<< "Time = " << runTime.timeName() << nl << nl
-                << "deltaT = " << runTime.deltaTValue()
-                << "  step = " << sph.stepIndex()
-                << "  nParticles = " << sph.cloud().size()
-                << "  kineticEnergy = " << sph.cloud().kineticEnergy() << " J"
-                << nl
-                << "Progress = " << 100*done << " %"
-                << "  estimated time left = " << left << " s" << nl
-                << "ExecutionTime = " << runTime.elapsedCpuTime() << " s"
-                << "  ClockTime = " << runTime.elapsedClockTime() << " s"
-                << nl << endl;
+            #include "logStep.H"
         }
     }
 

@@ -150,7 +150,7 @@ private:
         //- Rates from the given velocity, density and energy at the
         //  current positions; for numberDensity rhoPred is replaced by the
         //  summation m n
-        void computeRates
+        void evaluateRates
         (
             const vectorField& Upred,
             scalarField& rhoPred,
@@ -160,9 +160,6 @@ private:
         //- The pair loop of the rates, for the given options
         template<bool Continuity, bool Viscous, bool XSPH>
         void forceLoop(const vectorField& Upred, const scalarField& rhoPred);
-
-        //- Advance U, e and (continuity) rho by halfDt with the current rates
-        void kick(const scalar halfDt);
 
         //- Rates of the current state (the number-density form also
         //  updates rho)
@@ -199,11 +196,37 @@ public:
         //- Prepare a restart: the cloud holds the rates already
         void restart(const label stepIndex);
 
-        //- Advance one step of dt
+        //- Advance one step of dt: the steps below, in order
         void evolve(const scalar dt);
+
+
+    // The steps of a kick-drift-kick step, in the order they are taken
+
+        //- Advance U, e and (continuity) rho by halfDt with the current rates
+        void kick(const scalar halfDt);
+
+        //- Move the particles by dt with the XSPH-corrected velocity
+        void drift(const scalar dt);
+
+        //- Remove the particles outside the domain, bin and sort the cloud
+        //  by cell, and shift the particles (particleShifting)
+        void searchNeighbours();
+
+        //- Rates at the velocity, energy and density predicted halfDt on,
+        //  to the end of the step
+        void computeRates(const scalar halfDt);
+
+        //- Count the step, and re-initialise the density when it is due
+        void endStep();
+
+
+    // Time step
 
         //- Stable time step for the acoustic Courant number maxCo
         scalar stableDeltaT(const scalar maxCo) const;
+
+
+    // Fields and removal
 
         //- Pressure of the current density and energy
         tmp<scalarField> pressure() const;
