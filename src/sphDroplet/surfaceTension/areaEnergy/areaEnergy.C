@@ -18,7 +18,6 @@ Foam::surfaceTensions::areaEnergy::areaEnergy(const dictionary& dict)
     threshold_(dict.getOrDefault<scalar>("threshold", 0.1)),
     coreRadius_(dict.getOrDefault<scalar>("coreRadius", 0.6)),
     coreStrength_(dict.getOrDefault<scalar>("coreStrength", 4)),
-    calibrated_(false),
     factor_(0),
     rCore_(0),
     epsCore_(0)
@@ -109,20 +108,6 @@ Foam::scalar Foam::surfaceTensions::areaEnergy::latticeArea
 }
 
 
-void Foam::surfaceTensions::areaEnergy::prepare
-(
-    const sphParticles& cloud,
-    const scalarField& rho,
-    const sphKernel& kernel
-) const
-{
-    if (!calibrated_ && cloud.size())
-    {
-        calibrate(spacing(cloud, rho), kernel);
-    }
-}
-
-
 void Foam::surfaceTensions::areaEnergy::calibrate
 (
     const scalar dx,
@@ -132,7 +117,6 @@ void Foam::surfaceTensions::areaEnergy::calibrate
     factor_ = 1/latticeArea(kernel, dx, threshold_/kernel.h());
     rCore_ = coreRadius_*dx;
     epsCore_ = coreStrength_*sigma_*sqr(dx);
-    calibrated_ = true;
     Info<< "areaEnergy: area factor f = " << factor_ << " from the cubic"
         << " lattice of dx = " << dx << " m" << endl;
 }
@@ -236,11 +220,7 @@ Foam::scalar Foam::surfaceTensions::areaEnergy::surfaceEnergy
     const sphKernel& kernel
 ) const
 {
-    if (!calibrated_ && spacing_ > 0)
-    {
-        calibrate(spacing_, kernel);
-    }
-    if (!calibrated_)
+    if (!calibrated(kernel))
     {
         return 0;
     }

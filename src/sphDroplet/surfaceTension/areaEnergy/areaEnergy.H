@@ -80,12 +80,12 @@ class areaEnergy
     scalar threshold_;
 
     //- Radius (over dx) and strength (over sigma dx^2) of a repulsive core
-    //  u = eps (1 - r/rc)^3 that keeps particles from clumping
+    //  u = eps (1 - r/rc)^3 that keeps particles from collapsing onto
+    //  each other
     scalar coreRadius_;
     scalar coreStrength_;
 
     //- Calibration, on the first call (the kernel is known then)
-    mutable bool calibrated_;
     mutable scalar factor_;
     mutable scalar rCore_;
     mutable scalar epsCore_;
@@ -98,7 +98,7 @@ class areaEnergy
     };
 
     //- Calibrate for spacing dx
-    void calibrate(const scalar dx, const sphKernel& kernel) const;
+    virtual void calibrate(const scalar dx, const sphKernel& kernel) const;
 
     //- Volume, phi and q of every particle, for densities rho
     state evaluate
@@ -137,13 +137,6 @@ public:
         return factor_;
     }
 
-    //- Calibrate on the cubic lattice of the set-up spacing (once)
-    virtual void prepare
-    (
-        const sphParticles& cloud,
-        const scalarField& rho,
-        const sphKernel& kernel
-    ) const;
 
     virtual label nLoops() const
     {

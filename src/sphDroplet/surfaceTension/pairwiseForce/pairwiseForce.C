@@ -41,7 +41,6 @@ Foam::surfaceTensions::pairwiseForce::pairwiseForce(const dictionary& dict)
 :
     surfaceTension(dict),
     rangeByH_(dict.getOrDefault<scalar>("rangeByH", 2)),
-    calibrated_(false),
     range_(0),
     strength_(0),
     bulkEnergy_(0),
@@ -115,20 +114,6 @@ void Foam::surfaceTensions::pairwiseForce::latticeSums
 }
 
 
-void Foam::surfaceTensions::pairwiseForce::prepare
-(
-    const sphParticles& cloud,
-    const scalarField& rho,
-    const sphKernel& kernel
-) const
-{
-    if (!calibrated_ && cloud.size())
-    {
-        calibrate(spacing(cloud, rho), kernel);
-    }
-}
-
-
 void Foam::surfaceTensions::pairwiseForce::calibrate
 (
     const scalar dx,
@@ -147,7 +132,6 @@ void Foam::surfaceTensions::pairwiseForce::calibrate
     strength_ = sigma_/sigma1;
     bulkEnergy_ = strength_*e1;
     bulkVirial_ = strength_*virial1;
-    calibrated_ = true;
     Info<< "pairwiseForce: range " << range_ << " m (" << range_/dx
         << " dx), strength s = " << strength_ << " N from sigma = "
         << sigma_ << " N/m on the cubic lattice of dx = " << dx << " m;"
@@ -193,11 +177,7 @@ Foam::scalar Foam::surfaceTensions::pairwiseForce::surfaceEnergy
     const sphKernel& kernel
 ) const
 {
-    if (!calibrated_ && spacing_ > 0)
-    {
-        calibrate(spacing_, kernel);
-    }
-    if (!calibrated_)
+    if (!calibrated(kernel))
     {
         return 0;
     }

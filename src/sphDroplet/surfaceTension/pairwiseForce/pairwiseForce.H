@@ -79,16 +79,13 @@ class pairwiseForce
     scalar rangeByH_;
 
     //- Calibration, on the first call (the spacing is known then)
-    mutable bool calibrated_;
     mutable scalar range_;
     mutable scalar strength_;
     mutable scalar bulkEnergy_;
     mutable scalar bulkVirial_;
 
-
-
     //- Calibrate for spacing dx
-    void calibrate(const scalar dx, const sphKernel& kernel) const;
+    virtual void calibrate(const scalar dx, const sphKernel& kernel) const;
 
     //- For each particle, the sum of f(r_ij) over its neighbours in range
     template<class F>
@@ -128,13 +125,6 @@ public:
         return strength_;
     }
 
-    //- Calibrate on the cubic lattice of the cloud's spacing (once)
-    virtual void prepare
-    (
-        const sphParticles& cloud,
-        const scalarField& rho,
-        const sphKernel& kernel
-    ) const;
 
     virtual scalar pressureOffset() const
     {

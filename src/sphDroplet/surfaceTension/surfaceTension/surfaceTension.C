@@ -13,7 +13,8 @@ constexpr Foam::scalar Foam::surfaceTension::sigmaWater;
 Foam::surfaceTension::surfaceTension(const dictionary& dict)
 :
     sigma_(dict.getOrDefault<scalar>("sigma", 0)),
-    spacing_(0)
+    spacing_(0),
+    calibrated_(false)
 {
     if (sigma_ < 0)
     {
@@ -47,6 +48,32 @@ Foam::scalar Foam::surfaceTension::spacing
         V += cloud.mass[i]/rho[i];
     }
     return std::cbrt(V/max(cloud.size(), 1));
+}
+
+
+bool Foam::surfaceTension::calibrated(const sphKernel& kernel) const
+{
+    if (!calibrated_ && spacing_ > 0)
+    {
+        calibrate(spacing_, kernel);
+        calibrated_ = true;
+    }
+    return calibrated_;
+}
+
+
+void Foam::surfaceTension::prepare
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const sphKernel& kernel
+) const
+{
+    if (!calibrated_ && cloud.size())
+    {
+        calibrate(spacing(cloud, rho), kernel);
+        calibrated_ = true;
+    }
 }
 
 

@@ -54,6 +54,17 @@ protected:
     //  mean particle volume
     scalar spacing(const sphParticles& cloud, const scalarField& rho) const;
 
+    //- Calibrated (once, at the first call)
+    mutable bool calibrated_;
+
+    //- Calibrate for the spacing dx: a model that calibrates overrides it
+    virtual void calibrate(const scalar dx, const sphKernel& kernel) const
+    {}
+
+    //- Calibrate on the set-up spacing if not yet done; false when the
+    //  spacing is not known yet (then prepare() calibrates on the cloud)
+    bool calibrated(const sphKernel& kernel) const;
+
 public:
 
     //- Water at 20 C [N/m], the default of the physical models
@@ -87,15 +98,15 @@ public:
         return sigma_;
     }
 
-    //- Prepare for the rates of the cloud (a model that calibrates on the
-    //  cloud does it here, before the pressures are evaluated)
-    virtual void prepare
+    //- Prepare for the rates of the cloud: calibrate (once) on the set-up
+    //  spacing, or without it on the cloud's, before the pressures are
+    //  evaluated
+    void prepare
     (
         const sphParticles& cloud,
         const scalarField& rho,
         const sphKernel& kernel
-    ) const
-    {}
+    ) const;
 
     //- Constant added to the equation of state's pressure [Pa]
     virtual scalar pressureOffset() const
