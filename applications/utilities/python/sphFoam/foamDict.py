@@ -49,3 +49,13 @@ def vector(path, name):
 
 def word(path, name, default=None):
     return entry(path, name, default)
+
+
+def keywords(path, name):
+    """The keywords of a sub-dictionary, in order"""
+    r = subprocess.run(["foamDictionary", "-entry", name, "-keywords",
+                        str(path)], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise FoamDictError("%s: entry '%s' is not a sub-dictionary"
+                            % (path, name))
+    return r.stdout.split()
