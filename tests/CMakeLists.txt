@@ -64,15 +64,12 @@ add_test(NAME case.Regime.flocculation
 
 # Validation cases of the physical models and the interFoam tutorials, quick
 # modes, each run from a copy outside the repository as a user runs it
-foreach(validation conservation oscillatingDrop)
+foreach(validation conservation oscillatingDrop convergence)
     add_test(NAME case.Validation.${validation}
         COMMAND bash ${CASES}/testTutorialCopy.sh
             sphDropletFoam/validation/${validation} --quick)
 endforeach()
-# checkConvergence loads checkLaplace from ../staticDrop: not yet from a copy
 set(VALIDATION ${CMAKE_CURRENT_SOURCE_DIR}/../tutorials/sphDropletFoam/validation)
-add_test(NAME case.Validation.convergence
-    COMMAND bash ${VALIDATION}/convergence/Allrun --quick)
 # The pairwise force over 20 capillary times without dissipation: energy
 # conserved, kinetic energy not growing, no particle lost (its level, 5% of
 # sigma A from the lattice's release, is above the 1% target)
