@@ -57,8 +57,8 @@ cp "$tut/offCentreCollision/collisionDict" "$root/offCentre0.8.dict"
 foamDictionary "$root/offCentre0.8.dict" -entry sizeRatio -set 0.8 > /dev/null
 generate "$root/offCentre0.8.dict" "$root/offCentreSizeRatio0.8"
 sameCase "$ref/offCentreSizeRatio0.8" "$root/offCentreSizeRatio0.8"
-grep -q "^expectedRegime *reflexiveSeparation;" "$root/headOnCollision/collisionParameters" \
-    || fail "collisionParameters: no expected regime"
+[ "$(foamDictionary -entry expectedRegime -value "$root/headOnCollision/collisionParameters")" \
+    = reflexiveSeparation ] || fail "collisionParameters: not the expected regime"
 
 # The head-on collision written as an OpenFOAM user may write it
 mkdir -p "$root/include"
@@ -145,7 +145,8 @@ collisionCase -force "$root/bad_missingRho.dict" "$root/headOnCollision" > /dev/
 # -force replaces it
 collisionCase -force "$root/offCentre0.8.dict" "$root/headOnCollision" > /dev/null 2>&1 \
     || { echo "  -force failed"; nFailed=$((nFailed+1)); }
-grep -q symmetryPlane "$root/headOnCollision/vof/system/blockMeshDict" \
+[ "$(foamDictionary -entry boundaryField/symmetry/type -value \
+    "$root/headOnCollision/vof/0/U" 2>/dev/null)" = symmetryPlane ] \
     || { echo "  -force did not replace"; nFailed=$((nFailed+1)); }
 
 [ "$nFailed" -eq 0 ] || fail "$nFailed checks of bad input failed"
