@@ -2,7 +2,8 @@
 # collisionCase writes, for the tutorials' collisionDicts, the same cases as
 # the reference in collisionCase/reference (written by the utility's first,
 # Python version): every dictionary compared as foamDictionary -expand reads
-# it, every Allrun line by line (comments aside). Then:
+# it, every Allrun line by line (comments aside); collisionParameters and
+# vof/system/liquidRegions are the C++ version's additions. Then:
 #  - a collisionDict written with #include, $variables, #eval and units
 #    gives the same cases;
 #  - bad input stops it with a FatalIOError naming the file and the entry,
@@ -27,7 +28,8 @@ sameCase()
 {
     local r="$1" g="$2" f n=0
     diff <(cd "$r" && find . -type f | sort) \
-        <(cd "$g" && find . -type f ! -name collisionParameters | sort) \
+        <(cd "$g" && find . -type f ! -name collisionParameters \
+            ! -name liquidRegions | sort) \
         || { echo "  $g: not the reference's files"; n=$((n+1)); }
     for f in $(cd "$r" && find . -type f | sort)
     do

@@ -205,6 +205,19 @@ Foam::label Foam::writeVofCase
     tmpl::set(control, "functions/dropSizes/maxDiameter", tmpl::tokens(2*c.D));
     tmpl::write(dir/"system/controlDict", control, source);
 
+    // The drop count that sphVofCompare runs with postProcess
+    dictionary regions(tmpl::read(t/"system/liquidRegions"));
+    const word fo("functions/liquidRegions/");
+    tmpl::set(regions, fo + "smallDiameter", tmpl::tokens(c.Ds));
+    tmpl::set(regions, fo + "volumeScale", tmpl::tokens(c.volumeScale()));
+    tmpl::set
+    (
+        regions, fo + "mirror",
+        List<token>(1, token(word(c.headOn ? "false" : "true")))
+    );
+    tmpl::set(regions, fo + "cellSize", tmpl::tokens(c.dx));
+    tmpl::write(dir/"system/liquidRegions", regions, source);
+
     for
     (
         const word f

@@ -8,15 +8,13 @@ with the same definitions:
     twice the largest distance from the parallel axis through their
     centroid (on the wedge: the wedge axis), each plus one cell or spacing.
 The SPH numbers are the solver's own (the collisionOutcome function
-object); the VOF ones are measured here on interFoam's ascii fields."""
-import math
+object), the VOF ones those of the liquidRegions function object."""
 import os
+import subprocess
 
 import numpy as np
 
 from . import fields, foamDict
-
-SATELLITE_FRACTION = 0.1
 
 _NAMES = ["rho", "mu", "sigma", "densityRatio", "viscosityRatio",
           "writeInterval", "weberNumber", "relativeVelocity",
@@ -87,77 +85,23 @@ def sphOutcome(sph):
             "massInMesh": foamDict.scalar(path, "massInMesh")}
 
 
-def _components(n, a, b):
-    """Labels 0..k-1 of the connected components of n nodes, edges (a, b)"""
-    labels = np.arange(n)
-    while len(a):
-        m = np.minimum(labels[a], labels[b])
-        new = labels.copy()
-        np.minimum.at(new, a, m)
-        np.minimum.at(new, b, m)
-        while not np.array_equal(new[new], new):
-            new = new[new]
-        if np.array_equal(new, labels):
-            break
-        labels = new
-    return np.unique(labels, return_inverse=True)[1]
-
-
-class VofCase:
-    """Connected liquid (alpha.water >= 0.5, cells sharing a face) of an
-    interFoam case at each write, from its ascii fields and the cell centres
-    and volumes that its Allrun writes at time 0"""
-
-    def __init__(self, vof, coll):
-        mesh = os.path.join(vof, "constant", "polyMesh")
-        neigh = fields.readList(os.path.join(mesh, "neighbour")).astype(int)
-        owner = fields.readList(os.path.join(mesh, "owner")).astype(int)
-        self.owner, self.neigh = owner[:len(neigh)], neigh
-        self.C = fields.readInternalField(os.path.join(vof, "0", "C"))
-        self.V = fields.readInternalField(os.path.join(vof, "0", "V"))
-        self.vof, self.coll = vof, coll
-
-    def analyse(self, tdir):
-        coll = self.coll
-        a = fields.readInternalField(os.path.join(self.vof, tdir,
-                                                  "alpha.water"))
-        w = a*self.V
-        idx = np.flatnonzero(a >= 0.5)
-        liquid = a >= 0.5
-        sel = liquid[self.owner] & liquid[self.neigh]
-        remap = -np.ones(len(a), dtype=int)
-        remap[idx] = np.arange(len(idx))
-        comp = _components(len(idx), remap[self.owner[sel]],
-                           remap[self.neigh[sel]])
-        nComp = comp.max() + 1 if len(idx) else 0
-        vol = np.bincount(comp, w[idx], nComp)*coll.vofVolumeScale
-        mult = np.ones(nComp, dtype=int)
-        if not coll.headOn:
-            # a region off the symmetry plane has a mirror image
-            zmin = np.full(nComp, np.inf)
-            np.minimum.at(zmin, comp, self.C[idx, 2])
-            off = zmin >= coll.vofCellSize
-            vol, mult = np.where(off, vol/2, vol), np.where(off, 2, 1)
-        major = vol >= SATELLITE_FRACTION*math.pi/6*coll.diameterSmall**3
-        sat = ~major & (np.bincount(comp, minlength=nComp) >= 2)
-        res = {"liquidVolume": w.sum()*coll.vofVolumeScale,
-               "nMajor": int(mult[major].sum()),
-               "nSatellites": int(mult[sat].sum()), "axial": 0.0,
-               "radial": 0.0}
-        keep = major[comp] if major.any() else np.ones(len(idx), bool)
-        c = self.C[idx][keep]
-        if len(c):
-            yc = 0.0
-            if not coll.headOn:
-                yc = np.sum(w[idx][keep]*c[:, 1])/np.sum(w[idx][keep])
-            r = np.hypot(c[:, 1] - yc, c[:, 2])
-            res["axial"] = c[:, 0].max() - c[:, 0].min() + coll.vofCellSize
-            res["radial"] = 2*r.max() + coll.vofCellSize
-        return res
-
-    def history(self):
-        rows = []
-        for t, d in fields.timeDirs(self.vof):
-            if os.path.isfile(os.path.join(self.vof, d, "alpha.water")):
-                rows.append(dict(self.analyse(d), time=t))
-        return rows
+def vofHistory(vof):
+    """The drops of an interFoam case at each write, as its liquidRegions
+    function object (src/vofFunctionObjects) counts them: connected liquid
+    (alpha.water >= 0.5, cells sharing a face), run here by postProcess
+    with the case's system/liquidRegions"""
+    dat = os.path.join(vof, "postProcessing", "liquidRegions", "0",
+                       "liquidRegions.dat")
+    if os.path.exists(dat):
+        os.remove(dat)
+    r = subprocess.run(
+        ["postProcess", "-case", vof, "-dict",
+         os.path.abspath(os.path.join(vof, "system",
+                                      "liquidRegions")),
+         "-fields", "(alpha.water)"], capture_output=True, text=True)
+    if r.returncode != 0 or not os.path.isfile(dat):
+        raise RuntimeError("postProcess liquidRegions failed in %s:\n%s"
+                           % (vof, r.stdout[-2000:] + r.stderr))
+    return [{"time": t, "nMajor": int(n), "nSatellites": int(ns),
+             "liquidVolume": v, "axial": a, "radial": rad}
+            for t, n, ns, v, a, rad in fields.table(dat)]

@@ -1,9 +1,8 @@
-"""The ascii lists that sphDropletFoam and interFoam write, and the
-function objects' .dat tables.
+"""The ascii lists that sphDropletFoam writes, and the function objects'
+.dat tables.
 
 A list file is the FoamFile header and then either N ( ... ) of scalars,
-vectors (x y z) or cloud positions ((x y z) cell), or the uniform N{value};
-a volume field holds such a list as its internalField."""
+vectors (x y z) or cloud positions ((x y z) cell), or the uniform N{value}."""
 import os
 
 import numpy as np
@@ -32,20 +31,9 @@ def _list(body, path):
 
 
 def readList(path):
-    """A lagrangian field or a mesh list (owner, neighbour)"""
+    """A lagrangian field"""
     with open(path) as f:
         return _list(_afterHeader(f.read()), path)
-
-
-def readInternalField(path):
-    """The internalField of an ascii volume field (nonuniform)"""
-    with open(path) as f:
-        body = _afterHeader(f.read())
-    body = body[body.index("internalField") + len("internalField"):]
-    kind = body.split()[0]
-    if kind != "nonuniform":
-        raise ValueError("%s: internalField is %s" % (path, kind))
-    return _list(body[body.index("List<"):].split(">", 1)[1], path)
 
 
 def positions(path):
