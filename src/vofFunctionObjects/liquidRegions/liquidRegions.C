@@ -63,11 +63,8 @@ bool Foam::functionObjects::liquidRegions::write()
     const vectorField& C = mesh_.C();
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();
-    boolList liquid(alpha.size());
-    forAll(liquid, i)
-    {
-        liquid[i] = alpha[i] >= threshold_;
-    }
+    // 1 for a liquid cell (alpha >= threshold), else 0
+    const scalarField liquid(pos0(alpha.primitiveField() - threshold_));
 
     // Liquid connects across a face whose two cells are both liquid
     boolList blocked(mesh_.nFaces(), true);
@@ -97,7 +94,7 @@ bool Foam::functionObjects::liquidRegions::write()
     const scalar majorVolume =
         majorFraction_*constant::mathematical::pi/6*pow3(smallDiameter_);
     labelList weight(nR, 1);
-    boolList major(nR, false);
+    labelList major(nR, 0);
     label nMajor = 0, nSatellites = 0;
     forAll(vol, r)
     {
@@ -109,7 +106,7 @@ bool Foam::functionObjects::liquidRegions::write()
         }
         if (vol[r] >= majorVolume)
         {
-            major[r] = true;
+            major[r] = 1;
             nMajor += weight[r];
         }
         else if (nCells[r] >= 2)
