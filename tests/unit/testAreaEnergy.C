@@ -62,18 +62,7 @@ sphParticles jitteredBall
                       + jitter*(rnd.sample01<vector>() - vector::uniform(0.5)))
                     );
                 }
-    sphParticles cloud;
-    cloud.setSize(pts.size());
-    forAll(pts, i)
-    {
-        cloud.x[i] = pts[i];
-        cloud.U[i] = Zero;
-        cloud.rho[i] = 1000;
-        cloud.mass[i] = 1000*pow3(dx);
-        cloud.dropId[i] = 0;
-        cloud.origId[i] = i;
-    }
-    return cloud;
+    return sphTest::cloudAt(pts, dx);
 }
 
 struct ballCase

@@ -25,7 +25,6 @@ void addEllipsoid
     const label nx = label(a.x()/dx) + 1;
     const label ny = label(a.y()/dx) + 1;
     const label nz = label(a.z()/dx) + 1;
-    sphParticles add;
     DynamicList<point> pts;
     for (label i = -nx; i <= nx; ++i)
     for (label j = -ny; j <= ny; ++j)
@@ -37,17 +36,7 @@ void addEllipsoid
             pts.append(c + p);
         }
     }
-    add.setSize(pts.size());
-    forAll(pts, k)
-    {
-        add.x[k] = pts[k];
-        add.U[k] = U;
-        add.rho[k] = 1000;
-        add.mass[k] = 1000*pow3(dx);
-        add.dropId[k] = dropId;
-        add.origId[k] = cloud.size() + k;
-    }
-    cloud.append(add);
+    cloud.append(sphTest::cloudAt(pts, dx, U, dropId, cloud.size()));
 }
 
 clusterAnalysis analyse(const sphParticles& c)

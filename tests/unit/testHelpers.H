@@ -77,6 +77,32 @@ inline sphParticles lattice(const label n, const scalar dx, const scalar rho0)
     return sphParticles::cube(n, dx, rho0);
 }
 
+//- Particles of water at rest density 1000 at the points, each of the
+//  mass of a lattice cell dx^3, with velocity U, in drop dropId, numbered
+//  from firstId
+inline sphParticles cloudAt
+(
+    const UList<vector>& pts,
+    const scalar dx,
+    const vector& U = Zero,
+    const label dropId = 0,
+    const label firstId = 0
+)
+{
+    sphParticles cloud;
+    cloud.setSize(pts.size());
+    forAll(pts, k)
+    {
+        cloud.x[k] = pts[k];
+        cloud.U[k] = U;
+        cloud.rho[k] = 1000;
+        cloud.mass[k] = 1000*pow3(dx);
+        cloud.dropId[k] = dropId;
+        cloud.origId[k] = firstId + k;
+    }
+    return cloud;
+}
+
 //- Particles at random positions in a cube of side L
 inline sphParticles randomCloud(const label n, const scalar L, const label seed)
 {
