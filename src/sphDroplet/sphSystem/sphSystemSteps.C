@@ -28,6 +28,8 @@ void Foam::sphSystem::kick(const scalar halfDt)
 
 void Foam::sphSystem::drift(const scalar dt)
 {
+    // The step's pair visits are counted from its drift on (the kicks
+    // visit none)
     nPairs_ = 0;
     const label n = cloud_.size();
     vector* __restrict__ x = cloud_.x.data();
