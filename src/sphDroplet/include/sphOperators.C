@@ -41,3 +41,47 @@ Foam::vectorField Foam::sphTools::colourGradient
     colourAndGradient(x, V, neighbours, kernel, c, g);
     return g;
 }
+
+
+Foam::tmp<Foam::scalarField> Foam::sphTools::normalDivergence
+(
+    const vectorField& x,
+    const scalarField& V,
+    const boolList& valid,
+    const vectorField& nHat,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel
+)
+{
+    const label n = x.size();
+    const scalar W0 = kernel.Wtab(0);
+    scalarField divN(n, Zero), wSum(n, Zero);
+    forAll(wSum, i)
+    {
+        wSum[i] = valid[i] ? V[i]*W0 : 0;
+    }
+    neighbours.forEachNeighbour
+    (
+        x,
+        kernel.rSupport2(),
+        [&](const label i, const label j, const vector& rij, const scalar r2)
+        {
+            if (!valid[i] || !valid[j]) return;
+            scalar W, F;
+            kernel.WF(r2, W, F);
+            divN[i] += V[j]*F*((nHat[j] - nHat[i]) & rij);
+            wSum[i] += V[j]*W;
+        }
+    );
+
+    tmp<scalarField> tkappa(new scalarField(n, Zero));
+    scalarField& kappa = tkappa.ref();
+    forAll(kappa, i)
+    {
+        if (valid[i] && wSum[i] > 0)
+        {
+            kappa[i] = divN[i]/wSum[i];
+        }
+    }
+    return tkappa;
+}

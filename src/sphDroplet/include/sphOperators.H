@@ -13,6 +13,7 @@ SourceFiles
 #define sphOperators_H
 
 #include "vectorField.H"
+#include "boolList.H"
 #include "cellLinkedList.H"
 #include "sphKernel.H"
 
@@ -43,6 +44,19 @@ void colourAndGradient
     const sphKernel& kernel,
     scalarField& c,
     vectorField& gradC
+);
+
+//- Divergence of the unit vectors nHat at the particles flagged valid,
+//  renormalised by the kernel sum over the valid neighbours (Morris 2000),
+//  0 at the others: the curvature of a surface of normals nHat
+tmp<scalarField> normalDivergence
+(
+    const vectorField& x,
+    const scalarField& V,
+    const boolList& valid,
+    const vectorField& nHat,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel
 );
 
 } // End namespace sphTools

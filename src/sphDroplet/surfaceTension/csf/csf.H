@@ -88,6 +88,38 @@ public:
         const sphKernel& kernel,
         vectorField& dUdt
     ) const;
+
+    //- The colour c, the outward normal n and the curvature kappa at the
+    //  particle's depth (0 where n is not valid) that the force uses
+    //  (csfCurvature.C; also written by sphSurfaceFields)
+    void curvature
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel,
+        scalarField& c,
+        vectorField& n,
+        scalarField& kappa
+    ) const;
+
+    //- Is n the normal of a surface particle (|n| > threshold/h)?
+    bool validNormal(const vector& n, const sphKernel& kernel) const
+    {
+        return mag(n) > threshold_/kernel.h();
+    }
+
+    //- The curvature kappa at the depth of colour c carried out to the
+    //  surface (depthCorrection)
+    static scalar surfaceCurvature
+    (
+        const scalar kappa,
+        const scalar c,
+        const sphKernel& kernel
+    )
+    {
+        return kappa/max(1 + 0.5*kappa*kernel.halfSpaceDepth(c), 0.5);
+    }
 };
 
 } // End namespace surfaceTensions
