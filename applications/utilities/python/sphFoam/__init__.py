@@ -3,11 +3,12 @@
 Modules:
     foamDict   entries of OpenFOAM dictionaries, read by foamDictionary
     fields     the ascii lists the solvers write (lagrangian clouds, volume
-               fields, mesh lists) and the function objects' .dat tables
+               fields, mesh lists), the function objects' .dat tables and
+               the fields of sphModelFields
     collision  a collision case of collisionCase: its parameters, and the
                drop counts and extents of both methods
     laplace    the Laplace pressure of a static drop run
-    kernel     the cubic B-spline, for sums over a run's particles
+    kernel     the cubic B-spline, for checkPairPressure's lattice sums
 
 etc/bashrc puts the folder above this package on PYTHONPATH, so scripts
 simply `import sphFoam` (Debian's python3 with numpy).

@@ -4,6 +4,7 @@
 A list file is the FoamFile header and then either N ( ... ) of scalars,
 vectors (x y z) or cloud positions ((x y z) cell), or the uniform N{value}."""
 import os
+import subprocess
 
 import numpy as np
 
@@ -66,6 +67,22 @@ def cloudField(case, field, time=None):
     path = os.path.join(case, time or lastTime(case), "lagrangian",
                         "sphCloud", field)
     return positions(path) if field == "positions" else readList(path)
+
+
+def modelFields(run, *names):
+    """Fields of the cloud at a run's last time after sphModelFields has
+    written the models' quantities there (positions as (N, 3) points)"""
+    time = lastTime(run)
+    r = subprocess.run(["sphModelFields", "-case", run, "-time", time],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit("sphModelFields failed on %s:\n%s" % (run, r.stderr))
+    missing = [n for n in names if not os.path.isfile(
+        os.path.join(run, time, "lagrangian", "sphCloud", n))]
+    if missing:
+        raise SystemExit("%s: sphModelFields wrote no %s (see its usage)"
+                         % (run, ", ".join(missing)))
+    return [cloudField(run, n, time) for n in names]
 
 
 def table(path, usecols=None):

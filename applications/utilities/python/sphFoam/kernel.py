@@ -1,5 +1,5 @@
-"""The cubic B-spline of src/sphDroplet/kernels/cubicBSpline, for checks
-that evaluate sums over a run's particles"""
+"""The cubic B-spline of src/sphDroplet/kernels/cubicBSpline, for the
+lattice sums of checkPairPressure --lattice (no run to read)"""
 import numpy as np
 
 

@@ -91,7 +91,7 @@ public:
 
     //- The colour c, the outward normal n and the curvature kappa at the
     //  particle's depth (0 where n is not valid) that the force uses
-    //  (csfCurvature.C; also written by sphSurfaceFields)
+    //  (csfCurvature.C; written by sphModelFields)
     void curvature
     (
         const sphParticles& cloud,

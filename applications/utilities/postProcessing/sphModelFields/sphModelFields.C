@@ -1,0 +1,353 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Application
+    sphModelFields
+
+Description
+    Writes, for the written times of an sphDropletFoam case (OpenFOAM's time
+    selection: -latestTime, -time ...), the models' per-particle quantities
+    as fields of <time>/lagrangian/sphCloud, evaluated by the library's own
+    models on the written cloud (as a restart reads it) with the case's
+    sphProperties:
+
+      - csf (the case's csf entries, or csf's defaults for another model):
+        kappa, the curvature at the particle's depth; kappaSurface, carried
+        to the surface (depthCorrection); kappaSmoothed, from the directions
+        of n after one Shepard pass (with the particles of kappa); depth,
+        the depth at which a filled half space has the particle's colour;
+        nSurface, the outward normal n = -grad c of the particles csf acts
+        on (0 at the others) [1/m];
+      - pairwiseForce (when it is the case's model): pPair, the pair
+        force's virial pressure in p [Pa]; virialPair and virialPressure,
+        each particle's half of sum_j r_ij . F_ij over its pairs [J] for the
+        pair force and for the SPH pressure gradient of the equation of
+        state's pressure (p - pPair), so that a region's sum is its pairs'
+        virial (pairs across its boundary counted half);
+      - viscousHeatingRatio: the heating rho de/dt of the monaghanCleary
+        pair term (mu = 1 Pa s, no other term) for the uniform strain
+        u = E x, E = diag(1, -1/2, -1/2), at the density rho0, over the
+        continuum's 2 mu e:e = 3 W/m^3 (the l = 2 oscillation's flow at a
+        drop's centre).
+
+    The strength and the offset of pairwiseForce are reported in the log.
+
+Usage
+    sphModelFields [-latestTime] [-time <ranges>] [-case <dir>]
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "timeSelector.H"
+#include "Time.H"
+#include "polyMesh.H"
+#include "IOdictionary.H"
+#include "IOField.H"
+#include "cloud.H"
+
+#include "sphSystem.H"
+#include "dropletSet.H"
+#include "sphCloudIO.H"
+#include "sphOperators.H"
+#include "csf.H"
+#include "pairwiseForce.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Write values of the cloud in neighbour-list order as a field of the
+//  written cloud: written[i] is the particle's index in the written cloud
+template<class Type>
+void writeField
+(
+    const Time& runTime,
+    const word& name,
+    const labelList& written,
+    const List<Type>& values
+)
+{
+    IOField<Type> field
+    (
+        IOobject
+        (
+            name,
+            runTime.timeName(),
+            cloud::prefix/"sphCloud",
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        values.size()
+    );
+    forAll(values, k)
+    {
+        field[written[k]] = values[k];
+    }
+    field.write();
+}
+
+
+void writeCurvature(const Time& runTime, const sphSystem& sph)
+{
+    const sphParticles& cloud = sph.cloud();
+    const sphKernel& kernel = sph.kernel();
+    const cellLinkedList& neighbours = sph.neighbours();
+
+    autoPtr<surfaceTensions::csf> defaults;
+    const surfaceTensions::csf* model =
+        dynamic_cast<const surfaceTensions::csf*>(&sph.surfaceTensionModel());
+    if (!model)
+    {
+        dictionary dict;
+        dict.add("model", surfaceTensions::csf::typeName);
+        defaults.reset(new surfaceTensions::csf(dict));
+        model = defaults.get();
+    }
+
+    scalarField c, kappa;
+    vectorField n;
+    model->curvature(cloud, cloud.rho, neighbours, kernel, c, n, kappa);
+
+    const label nP = cloud.size();
+    boolList valid(nP);
+    scalarField kappaSurface(nP, Zero), depth(nP);
+    vectorField nSurface(nP, Zero);
+    forAll(valid, i)
+    {
+        valid[i] = model->validNormal(n[i], kernel);
+        depth[i] = kernel.halfSpaceDepth(c[i]);
+        if (valid[i])
+        {
+            kappaSurface[i] = model->surfaceCurvature(kappa[i], c[i], kernel);
+            nSurface[i] = n[i];
+        }
+    }
+
+    // The directions of n after one Shepard pass, for the same particles
+    const scalarField V(cloud.mass/cloud.rho);
+    const scalar W0 = kernel.Wtab(0);
+    vectorField nSum(V*W0*n);
+    scalarField wSum(V*W0);
+    neighbours.forEachNeighbour
+    (
+        cloud.x,
+        kernel.rSupport2(),
+        [&](const label i, const label j, const vector&, const scalar r2)
+        {
+            const scalar w = V[j]*kernel.Wtab(r2);
+            nSum[i] += w*n[j];
+            wSum[i] += w;
+        }
+    );
+    vectorField nHat(nP, Zero);
+    forAll(nHat, i)
+    {
+        if (valid[i])
+        {
+            const vector ni(nSum[i]/wSum[i]);
+            nHat[i] = ni/mag(ni);
+        }
+    }
+    const scalarField kappaSmoothed
+    (
+        sphTools::normalDivergence(cloud.x, V, valid, nHat, neighbours, kernel)
+    );
+
+    const labelList& written = cloud.origId;
+    writeField(runTime, "kappa", written, kappa);
+    writeField(runTime, "kappaSurface", written, kappaSurface);
+    writeField(runTime, "kappaSmoothed", written, kappaSmoothed);
+    writeField(runTime, "depth", written, depth);
+    writeField(runTime, "nSurface", written, nSurface);
+}
+
+
+void writePairPressure(const Time& runTime, const sphSystem& sph)
+{
+    const surfaceTensions::pairwiseForce* model =
+        dynamic_cast<const surfaceTensions::pairwiseForce*>
+        (
+            &sph.surfaceTensionModel()
+        );
+    if (!model)
+    {
+        return;
+    }
+    const sphParticles& cloud = sph.cloud();
+    const sphKernel& kernel = sph.kernel();
+    const scalarField& rho = cloud.rho;
+    const scalarField& m = cloud.mass;
+
+    scalarField pPair(cloud.size(), Zero);
+    model->addPressure(cloud, rho, sph.neighbours(), kernel, pPair);
+    Info<< "    pairwiseForce: strength " << model->strength() << " N, offset "
+        << model->pressureOffset() << " Pa" << endl;
+
+    // p_v = rho/(6 m) sum_j r_ij . F_ij
+    const scalarField virialPair(3*m*pPair/rho);
+
+    scalarField pEos(cloud.size());
+    forAll(pEos, i)
+    {
+        pEos[i] = sph.eos().p(rho[i], cloud.e[i]) + model->pressureOffset();
+    }
+    const bool continuity =
+        sph.treatment() == sphSystem::densityTreatment::continuity;
+    scalarField virialPressure(cloud.size(), Zero);
+    sph.neighbours().forEachNeighbour
+    (
+        cloud.x,
+        kernel.rSupport2(),
+        [&](const label i, const label j, const vector&, const scalar r2)
+        {
+            scalar W, F;
+            kernel.WF(r2, W, F);
+            // The pair term of sphSystem's pressure gradient
+            const scalar Pij =
+                continuity
+              ? (pEos[i] + pEos[j])/(rho[i]*rho[j])
+              : pEos[i]/sqr(rho[i]) + pEos[j]/sqr(rho[j]);
+            virialPressure[i] -= 0.5*m[i]*m[j]*Pij*F*r2;
+        }
+    );
+
+    const labelList& written = cloud.origId;
+    writeField(runTime, "pPair", written, pPair);
+    writeField(runTime, "virialPair", written, virialPair);
+    writeField(runTime, "virialPressure", written, virialPressure);
+}
+
+
+void writeViscousHeating
+(
+    const Time& runTime,
+    const sphSystem& sph,
+    const dictionary& sphProperties,
+    const scalar dx,
+    const boundBox& domain
+)
+{
+    // The monaghanCleary term alone: no surface tension, no artificial
+    // viscosity, no XSPH, and a Tait liquid at rho0, whose pressure is 0
+    dictionary dict(sphProperties);
+    for (const word key : {"surfaceTension", "artificialViscosity"})
+    {
+        dict.remove(key);
+    }
+    dictionary viscosity;
+    viscosity.add("model", "monaghanCleary");
+    viscosity.add("mu", 1.0);
+    dict.set("viscosity", viscosity);
+    dictionary xsph;
+    xsph.add("epsilon", 0.0);
+    dict.set("XSPH", xsph);
+    dict.set("internalEnergy", true);
+    dict.set("densityTreatment", word("continuity"));
+    const scalar rho0 = sph.eos().rho0();
+    dictionary eos;
+    eos.add("model", "Tait");
+    eos.add("rho0", rho0);
+    eos.add("c0", sph.eos().c0());
+    eos.add("gamma", 7.0);
+    dict.set("equationOfState", eos);
+
+    const tensor E(1, 0, 0, 0, -0.5, 0, 0, 0, -0.5);
+    sphParticles strained(sph.cloud());
+    strained.U = E & strained.x;
+    strained.rho = rho0;
+
+    sphSystem strain(dict, std::move(strained), dx, domain);
+    strain.start();
+
+    const scalar twoMuEE = 2*1.0*(E && E);
+    const scalarField ratio(rho0*strain.cloud().dedt/twoMuEE);
+    writeField(runTime, "viscousHeatingRatio", strain.cloud().origId, ratio);
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Write the models' per-particle quantities (csf curvature,"
+        " pairwiseForce virial pressures, monaghanCleary heating of a strain)"
+        " on written times of an sphDropletFoam case"
+    );
+    argList::noParallel();
+    argList::noFunctionObjects();
+    timeSelector::addOptions();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    const instantList timeDirs = timeSelector::select0(runTime, args);
+
+    #include "createPolyMesh.H"
+
+    // Sums of thousands of particles are read back from these fields
+    IOstream::defaultPrecision(max(IOstream::defaultPrecision(), 12u));
+
+    const IOdictionary sphProperties
+    (
+        IOobject
+        (
+            "sphProperties",
+            runTime.constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+    const IOdictionary dropletProperties
+    (
+        IOobject
+        (
+            "dropletProperties",
+            runTime.constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+    const scalar dx = dropletSet(dropletProperties).dx();
+    const sphCloudIO cloudIO(runTime, "sphCloud");
+
+    forAll(timeDirs, timei)
+    {
+        runTime.setTime(timeDirs[timei], timei);
+        Info<< "Time = " << runTime.timeName() << endl;
+        if (!cloudIO.found())
+        {
+            Info<< "    no cloud sphCloud: skipped" << endl;
+            continue;
+        }
+
+        sphSystem sph(sphProperties, sphParticles(), dx, mesh.bounds());
+        label step = 0;
+        scalar deltaT = 0, time = 0;
+        cloudIO.read(sph.cloud(), step, deltaT, time);
+        // The neighbour list sorts the cloud: origId keeps the order written
+        sphParticles& cloud = sph.cloud();
+        forAll(cloud.origId, i)
+        {
+            cloud.origId[i] = i;
+        }
+        sph.restart(step);
+
+        writeCurvature(runTime, sph);
+        writePairPressure(runTime, sph);
+        writeViscousHeating(runTime, sph, sphProperties, dx, mesh.bounds());
+        Info<< "    wrote the fields of " << cloud.size() << " particles"
+            << endl;
+    }
+
+    Info<< "End\n" << endl;
+    return 0;
+}
