@@ -1,9 +1,20 @@
 #!/bin/bash
 # Static drop (validation/staticDrop, quick mode): with the csf surface
 # tension (depthCorrection, particle shifting) the Laplace pressure at 10
-# particles per radius is within 3% of 2 sigma/R.
+# particles per radius is within 3% of 2 sigma/R; on its last particles the
+# surface curvature that sphModelFields writes (checkCurvature) is within 1%
+# of 2/R, and checkDissipation reads its heating fields.
 . "$(dirname "$0")/common.sh"
-SPH_LAPLACE_TOLERANCE=0.03 \
-    "$testsDir/../tutorials/sphDropletFoam/validation/staticDrop/Allrun" --quick \
+validation="$testsDir/../tutorials/sphDropletFoam/validation"
+SPH_LAPLACE_TOLERANCE=0.03 "$validation/staticDrop/Allrun" --quick \
     || fail "Laplace pressure outside 3%"
-pass "Laplace pressure within 3% of 2 sigma/R (measured -0.26%)"
+run=$(ls -d "${SPH_TEST_RUN_DIR:-$validation/staticDrop/postProcessing}"/staticDropRuns/*/)
+"$validation/staticDrop/checkCurvature" "$run" > "$run/log.checkCurvature" 2>&1 \
+    || { cat "$run/log.checkCurvature"; fail "checkCurvature"; }
+cat "$run/log.checkCurvature"
+awk 'NR == 2 { exit !($5 > 0.99 && $5 < 1.01) }' "$run/log.checkCurvature" \
+    || fail "surface curvature not within 1% of 2/R"
+"$validation/oscillatingDrop/checkDissipation" "$run" > "$run/log.checkDissipation" 2>&1 \
+    || { cat "$run/log.checkDissipation"; fail "checkDissipation"; }
+cat "$run/log.checkDissipation"
+pass "Laplace pressure within 3% of 2 sigma/R (measured -0.26%), surface curvature within 1% of 2/R (measured 1.0008)"
