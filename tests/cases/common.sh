@@ -22,6 +22,18 @@ newCase()
     echo "$dir"
 }
 
+# sameCloud <timeDirA> <timeDirB>: the cloud fields a restart reads are
+# byte-identical in the two time folders
+sameCloud()
+{
+    local f
+    for f in positions U rho e mass dropId origId
+    do
+        cmp -s "$1/lagrangian/sphCloud/$f" "$2/lagrangian/sphCloud/$f" \
+            || { echo "  $f differs between $1 and $2"; return 1; }
+    done
+}
+
 # runSolver <dir> [log]: run sphDropletFoam, fail on a non-zero exit
 runSolver()
 {

@@ -63,7 +63,7 @@ killAt()
     grep -q "Restart at step" "$dir/log.continued" || fail "$label: no restart"
     ls -a "$dir" | grep -q "^\.writing_" && fail "$label: a staging folder is left"
     complete "$dir" || fail "$label: an incomplete result after the restart"
-    $PYTHON "$testsDir/cases/compareClouds.py" "$ref/3e-07" "$dir/3e-07" 0 \
+    sameCloud "$ref/3e-07" "$dir/3e-07" \
         || fail "$label: the continued run differs from the uninterrupted one"
     echo "  $label: killed, continued from ${last:-0}, equal to the uninterrupted run"
 }

@@ -56,6 +56,6 @@ runSolver "$part" log.sphDropletFoam.2
 grep -q "Restart at step" "$part/log.sphDropletFoam.2" || fail "did not restart"
 steps=$(sed -n 's/^Restart at step \([0-9]*\).*/\1/p' "$part/log.sphDropletFoam.2")
 
-$PYTHON "$testsDir/cases/compareClouds.py" "$full/$endTime" "$part/$endTime" 0 \
+sameCloud "$full/$endTime" "$part/$endTime" \
     || fail "$variant: the restarted run differs"
 pass "$variant: the run restarted at step $steps equals the uninterrupted one"

@@ -14,6 +14,6 @@ threaded=$(newCase threads2) || exit 1
     || fail "threaded run"
 grep -q "Threads: 2" "$threaded/log.sphDropletFoam" || fail "thread count not logged"
 
-$PYTHON "$testsDir/cases/compareClouds.py" "$serial/4e-07" "$threaded/4e-07" 0 \
+sameCloud "$serial/4e-07" "$threaded/4e-07" \
     || fail "threaded run differs from the serial one"
 pass "2 threads equal 1 thread"

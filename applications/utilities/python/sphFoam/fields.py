@@ -73,14 +73,19 @@ def modelFields(run, *names):
     """Fields of the cloud at a run's last time after sphModelFields has
     written the models' quantities there (positions as (N, 3) points)"""
     time = lastTime(run)
-    r = subprocess.run(["sphModelFields", "-case", run, "-time", time],
-                       capture_output=True, text=True)
+    try:
+        r = subprocess.run(["sphModelFields", "-case", run, "-time", time],
+                           capture_output=True, text=True)
+    except FileNotFoundError:
+        raise SystemExit("sphModelFields is not on the PATH (./Allwmake, "
+                         "then source etc/bashrc)")
     if r.returncode != 0:
         raise SystemExit("sphModelFields failed on %s:\n%s" % (run, r.stderr))
     missing = [n for n in names if not os.path.isfile(
         os.path.join(run, time, "lagrangian", "sphCloud", n))]
     if missing:
-        raise SystemExit("%s: sphModelFields wrote no %s (see its usage)"
+        raise SystemExit("%s: sphModelFields wrote no %s (pPair and the "
+                         "virials for a pairwiseForce run only)"
                          % (run, ", ".join(missing)))
     return [cloudField(run, n, time) for n in names]
 
