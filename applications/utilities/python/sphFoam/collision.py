@@ -1,14 +1,9 @@
 """A collision case written by collisionCase: <case>/collisionParameters
 (the numbers collisionCase derived, with Ashgriz & Poo's expected regime),
 <case>/sph and <case>/vof, and the drop counts and extents of both methods
-with the same definitions:
-  - a major drop holds at least 10% of the smaller initial drop's volume,
-    a satellite less (at least 2 cells or particles);
-  - extents of the liquid in major drops: along the collision axis x, and
-    twice the largest distance from the parallel axis through their
-    centroid (on the wedge: the wedge axis), each plus one cell or spacing.
-The SPH numbers are the solver's own (the collisionOutcome function
-object), the VOF ones those of the liquidRegions function object."""
+(major drops, satellites and extents as sphVofCompare defines them): the
+solver's own (the collisionOutcome function object) and those of the
+liquidRegions function object."""
 import os
 import subprocess
 
