@@ -32,8 +32,12 @@ Description
 
     The strength and the offset of pairwiseForce are reported in the log.
 
+    With -lattice <hByDx>, no case is read: it prints pairwiseForce's
+    lattice sums and the split sum of its pressure offset (latticeSplit.H).
+
 Usage
     sphModelFields [-latestTime] [-time <ranges>] [-case <dir>]
+    sphModelFields -lattice <hByDx>
 
 \*---------------------------------------------------------------------------*/
 
@@ -51,6 +55,7 @@ Usage
 #include "sphOperators.H"
 #include "csf.H"
 #include "pairwiseForce.H"
+#include "latticeSplit.H"
 
 using namespace Foam;
 
@@ -282,9 +287,30 @@ int main(int argc, char *argv[])
     );
     argList::noParallel();
     argList::noFunctionObjects();
+    argList::addOption
+    (
+        "lattice",
+        "hByDx",
+        "Print pairwiseForce's lattice sums at this h/dx (no case is read)"
+    );
     timeSelector::addOptions();
+    for (int argi = 1; argi < argc; ++argi)
+    {
+        // The lattice sums are the whole output
+        if (std::string(argv[argi]) == "-lattice")
+        {
+            argList::noBanner();
+        }
+    }
 
     #include "setRootCase.H"
+
+    if (args.found("lattice"))
+    {
+        writeLatticeSplit(args.get<scalar>("lattice"));
+        return 0;
+    }
+
     #include "createTime.H"
 
     const instantList timeDirs = timeSelector::select0(runTime, args);

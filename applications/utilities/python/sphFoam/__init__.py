@@ -8,7 +8,6 @@ Modules:
     collision  a collision case of collisionCase: its parameters, and the
                drop counts and extents of both methods
     laplace    the Laplace pressure of a static drop run
-    kernel     the cubic B-spline, for checkPairPressure's lattice sums
 
 etc/bashrc puts the folder above this package on PYTHONPATH, so scripts
 simply `import sphFoam` (Debian's python3 with numpy).
