@@ -3,7 +3,8 @@
 # tension (depthCorrection, particle shifting) the Laplace pressure at 10
 # particles per radius is within 3% of 2 sigma/R; on its last particles the
 # surface curvature that sphModelFields writes (checkCurvature) is within 1%
-# of 2/R, and checkDissipation reads its heating fields.
+# of 2/R, and checkDissipation reads its heating fields; the lattice split
+# sum of the pairwiseForce offset (checkPairPressure --lattice) is -0.776.
 . "$(dirname "$0")/common.sh"
 validation="$testsDir/../tutorials/sphDropletFoam/validation"
 SPH_LAPLACE_TOLERANCE=0.03 "$validation/staticDrop/Allrun" --quick \
@@ -17,4 +18,6 @@ awk 'NR == 2 { exit !($5 > 0.99 && $5 < 1.01) }' "$run/log.checkCurvature" \
 "$validation/oscillatingDrop/checkDissipation" "$run" > "$run/log.checkDissipation" 2>&1 \
     || { cat "$run/log.checkDissipation"; fail "checkDissipation"; }
 cat "$run/log.checkDissipation"
+"$validation/staticDrop/checkPairPressure" --lattice | tee "$run/log.checkPairPressure" \
+    | grep -q -- "-0.776 of sigma" || fail "checkPairPressure --lattice"
 pass "Laplace pressure within 3% of 2 sigma/R (measured -0.26%), surface curvature within 1% of 2/R (measured 1.0008)"
