@@ -5,11 +5,23 @@ Application
     sphBenchmark
 
 Description
-    Google Benchmark of one full time step of the paper's formulation
-    (cubic B-spline, h = 1.3 dx, Colagrossi-Landrini continuity, MLS
-    re-initialisation every 20 steps, XSPH, artificial viscosity, internal
-    energy, Mie-Grueneisen EOS) on a cube of fluid, and on the
-    headOnCoalescence tutorial's two drops.
+    Google Benchmark of one full time step, in the configurations users
+    run, each on cubes of fluid and on the headOnCoalescence tutorial's two
+    drops:
+      paper           the paper's formulation (cubic B-spline, h = 1.3 dx,
+                      Colagrossi-Landrini continuity, MLS every 20 steps,
+                      XSPH, artificial viscosity, internal energy,
+                      Mie-Grueneisen EOS)
+      tutorial        the headOnCoalescence tutorial's sphProperties as
+                      shipped (csf, Morris viscosity, Tait)
+      tutorialNoSurfaceForce  the same with surface tension and laminar
+                      viscosity off (artificial viscosity only): the
+                      reference of the tutorial's cost
+      staticDrop      the staticDrop validation case's sphProperties (csf
+                      with depthCorrection, particle shifting, Morris, Tait)
+      inviscidDrop    the inviscidDrop validation case's (pairwiseForce)
+    The tutorials' dictionaries are read from $SPH_PROJECT_DIR/tutorials,
+    so the figures follow the files.
 
     Counters:
       pairs/s        pair interactions per second: pairs inside the support
@@ -29,6 +41,8 @@ Description
 
 #include "sphSystem.H"
 #include "IStringStream.H"
+#include "IFstream.H"
+#include "OSspecific.H"
 #include "Random.H"
 #include "mathematicalConstants.H"
 #include "error.H"
@@ -53,6 +67,55 @@ const char* sphPropertiesText =
     " internalEnergy true;"
     " equationOfState { model MieGruneisen; rho0 1000; A1 2.2e9;"
     " A2 9.54e9; A3 1.46e10; C1 2.2e9; C2 0; }";
+
+
+//- The sphProperties of a tutorial, relative to $SPH_PROJECT_DIR/tutorials
+dictionary tutorialDict(const std::string& relPath)
+{
+    const fileName path
+    (
+        getEnv("SPH_PROJECT_DIR")/"tutorials/sphDropletFoam"/relPath
+       /"constant/sphProperties"
+    );
+    IFstream is(path);
+    if (!is.good())
+    {
+        FatalErrorInFunction
+            << "Cannot read " << path << " (set SPH_PROJECT_DIR by"
+            << " sourcing etc/bashrc)" << exit(FatalError);
+    }
+    return dictionary(is);
+}
+
+
+//- The configuration of the given name
+dictionary configuration(const std::string& name)
+{
+    if (name == "paper")
+    {
+        IStringStream is(sphPropertiesText);
+        return dictionary(is);
+    }
+    if (name == "tutorial" || name == "tutorialNoSurfaceForce")
+    {
+        dictionary dict(tutorialDict("headOnCoalescence"));
+        if (name == "tutorialNoSurfaceForce")
+        {
+            dictionary none;
+            none.add("model", word("none"));
+            dict.set("surfaceTension", none);
+            dict.set("viscosity", none);
+        }
+        return dict;
+    }
+    if (name == "staticDrop" || name == "inviscidDrop")
+    {
+        return tutorialDict("validation"/fileName(name));
+    }
+    FatalErrorInFunction
+        << "Unknown configuration " << name << exit(FatalError);
+    return dictionary();
+}
 
 
 //- Resident memory [bytes]
@@ -117,15 +180,19 @@ sphParticles twoDrops()
 }
 
 
-void runSteps(benchmark::State& state, sphParticles&& cloud)
+void runSteps
+(
+    benchmark::State& state,
+    const std::string& config,
+    sphParticles&& cloud
+)
 {
     omp_set_num_threads(state.range(1));
     const label n = cloud.size();
 
     const double memBefore = residentBytes();
 
-    IStringStream is(sphPropertiesText);
-    const dictionary dict(is);
+    const dictionary dict(configuration(config));
     sphSystem sph
     (
         dict,
@@ -164,33 +231,44 @@ void runSteps(benchmark::State& state, sphParticles&& cloud)
 }
 
 
-void BM_cubeStep(benchmark::State& state)
+void BM_cubeStep(benchmark::State& state, const std::string& config)
 {
-    runSteps(state, cube(state.range(0)));
+    runSteps(state, config, cube(state.range(0)));
 }
 
 
-void BM_headOnCoalescenceStep(benchmark::State& state)
+void BM_headOnCoalescenceStep
+(
+    benchmark::State& state,
+    const std::string& config
+)
 {
-    runSteps(state, twoDrops());
+    runSteps(state, config, twoDrops());
 }
 
 } // End anonymous namespace
 
 
-// Cubes of 22^3 = 1.06e4, 47^3 = 1.04e5 and 100^3 = 1e6 particles, on 1 and
-// 2 threads; wall time (the steps run on several threads)
-BENCHMARK(BM_cubeStep)
-    ->ArgsProduct({{22, 47, 100}, {1, 2}})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(2.0);
+// Cubes of 22^3 = 1.06e4, 47^3 = 1.04e5 and 100^3 = 1e6 particles and the
+// two drops, on 1 and 2 threads, for each configuration; wall time (the
+// steps run on several threads). Names: BM_<geometry>/<configuration>/...
+#define SPH_BENCHMARKS(config)                                                \
+    BENCHMARK_CAPTURE(BM_cubeStep, config, #config)                           \
+        ->ArgsProduct({{22, 47, 100}, {1, 2}})                                \
+        ->Unit(benchmark::kMillisecond)                                       \
+        ->UseRealTime()                                                       \
+        ->MinTime(2.0);                                                       \
+    BENCHMARK_CAPTURE(BM_headOnCoalescenceStep, config, #config)              \
+        ->ArgsProduct({{0}, {1, 2}})                                          \
+        ->Unit(benchmark::kMillisecond)                                       \
+        ->UseRealTime()                                                       \
+        ->MinTime(2.0)
 
-BENCHMARK(BM_headOnCoalescenceStep)
-    ->ArgsProduct({{0}, {1, 2}})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(2.0);
+SPH_BENCHMARKS(paper);
+SPH_BENCHMARKS(tutorial);
+SPH_BENCHMARKS(tutorialNoSurfaceForce);
+SPH_BENCHMARKS(staticDrop);
+SPH_BENCHMARKS(inviscidDrop);
 
 
 int main(int argc, char** argv)
