@@ -19,7 +19,6 @@ Description
                       reference of the tutorial's cost
       staticDrop      the staticDrop validation case's sphProperties (csf
                       with depthCorrection, particle shifting, Morris, Tait)
-      inviscidDrop    the inviscidDrop validation case's (pairwiseForce)
     The tutorials' dictionaries are read from $SPH_PROJECT_DIR/tutorials,
     so the figures follow the files.
 
@@ -108,7 +107,7 @@ dictionary configuration(const std::string& name)
         }
         return dict;
     }
-    if (name == "staticDrop" || name == "inviscidDrop")
+    if (name == "staticDrop")
     {
         return tutorialDict("validation"/fileName(name));
     }
@@ -268,7 +267,6 @@ SPH_BENCHMARKS(paper);
 SPH_BENCHMARKS(tutorial);
 SPH_BENCHMARKS(tutorialNoSurfaceForce);
 SPH_BENCHMARKS(staticDrop);
-SPH_BENCHMARKS(inviscidDrop);
 
 
 int main(int argc, char** argv)
