@@ -1,5 +1,55 @@
 #include "sphOperators.H"
 
+namespace
+{
+
+//- The colour and its gradient of particle i, summed in registers
+struct colourGather
+{
+    const Foam::scalar* __restrict__ V;
+    const Foam::sphKernel& kernel;
+    const Foam::scalar W0;
+    Foam::scalarField& c;
+    Foam::vectorField& gradC;
+
+    struct accumulator
+    {
+        const Foam::scalar* __restrict__ V;
+        const Foam::sphKernel& kernel;
+        Foam::scalar c, gx, gy, gz;
+
+        inline void add
+        (
+            const Foam::label j,
+            const Foam::vector& rij,
+            const Foam::scalar r2
+        )
+        {
+            Foam::scalar W, F;
+            kernel.WF(r2, W, F);
+            c += V[j]*W;
+            const Foam::scalar s = V[j]*F;
+            gx += s*rij.x();
+            gy += s*rij.y();
+            gz += s*rij.z();
+        }
+    };
+
+    accumulator begin(const Foam::label i) const
+    {
+        return accumulator{V, kernel, V[i]*W0, 0, 0, 0};
+    }
+
+    void end(const Foam::label i, const accumulator& a) const
+    {
+        c[i] = a.c;
+        gradC[i] = Foam::vector(a.gx, a.gy, a.gz);
+    }
+};
+
+} // End anonymous namespace
+
+
 void Foam::sphTools::colourAndGradient
 (
     const vectorField& x,
@@ -10,20 +60,13 @@ void Foam::sphTools::colourAndGradient
     vectorField& gradC
 )
 {
-    c = V*kernel.Wtab(0);
+    c.setSize(x.size());
     gradC.setSize(x.size());
-    gradC = Zero;
-    neighbours.forEachNeighbour
+    neighbours.gather
     (
         x,
         kernel.rSupport2(),
-        [&](const label i, const label j, const vector& rij, const scalar r2)
-        {
-            scalar W, F;
-            kernel.WF(r2, W, F);
-            c[i] += V[j]*W;
-            gradC[i] += V[j]*F*rij;
-        }
+        colourGather{V.cdata(), kernel, kernel.Wtab(0), c, gradC}
     );
 }
 

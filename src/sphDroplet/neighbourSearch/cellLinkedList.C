@@ -57,7 +57,8 @@ void Foam::cellLinkedList::build(const vectorField& x, labelList& newToOld)
     // Cell of each particle
     labelList cellOfOld(nParticles);
     const scalar inv = 1.0/cellSize_;
-    forAll(x, i)
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nParticles; ++i)
     {
         const vector d((x[i] - origin_)*inv);
         const label ix = min(label(d.x()), nx_ - 1);

@@ -2,6 +2,8 @@
 #include "sphDictionaryCheck.H"
 #include "sphOperators.H"
 
+#include <vector>
+
 Foam::particleShifting::particleShifting(const dictionary& sphDict)
 :
     coefficient_(0),
@@ -27,6 +29,69 @@ Foam::particleShifting::particleShifting(const dictionary& sphDict)
 }
 
 
+namespace
+{
+
+//- What the field correction needs of particle j
+struct alignas(64) fieldData
+{
+    Foam::scalar ux, uy, uz, rho, e, V;
+};
+
+//- dx_i . grad f_i = sum_j V_j (f_j - f_i) dx_i . grad_i W_ij for U, rho
+//  and e, summed in registers
+struct correctionGather
+{
+    const fieldData* __restrict__ fd;
+    const Foam::vector* __restrict__ dx;
+    const Foam::sphKernel& kernel;
+    Foam::vectorField& dU;
+    Foam::scalarField& dRho;
+    Foam::scalarField& dE;
+
+    struct accumulator
+    {
+        const fieldData* __restrict__ fd;
+        const fieldData& fi;
+        const Foam::vector dxi;
+        const Foam::sphKernel& kernel;
+        Foam::scalar ux, uy, uz, rho, e;
+
+        inline void add
+        (
+            const Foam::label j,
+            const Foam::vector& rij,
+            const Foam::scalar r2
+        )
+        {
+            Foam::scalar W, F;
+            kernel.WF(r2, W, F);
+            const fieldData& fj = fd[j];
+            const Foam::scalar s = fj.V*F*(dxi & rij);
+            ux += s*(fj.ux - fi.ux);
+            uy += s*(fj.uy - fi.uy);
+            uz += s*(fj.uz - fi.uz);
+            rho += s*(fj.rho - fi.rho);
+            e += s*(fj.e - fi.e);
+        }
+    };
+
+    accumulator begin(const Foam::label i) const
+    {
+        return accumulator{fd, fd[i], dx[i], kernel, 0, 0, 0, 0, 0};
+    }
+
+    void end(const Foam::label i, const accumulator& a) const
+    {
+        dU[i] = Foam::vector(a.ux, a.uy, a.uz);
+        dRho[i] = a.rho;
+        dE[i] = a.e;
+    }
+};
+
+} // End anonymous namespace
+
+
 void Foam::particleShifting::shift
 (
     sphParticles& cloud,
@@ -38,8 +103,14 @@ void Foam::particleShifting::shift
     {
         return;
     }
+    const label n = cloud.size();
     const scalar h = kernel.h();
-    const scalarField V(cloud.mass/cloud.rho);
+    scalarField V(n);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        V[i] = cloud.mass[i]/cloud.rho[i];
+    }
     const vectorField gradC
     (
         sphTools::colourGradient(cloud.x, V, neighbours, kernel)
@@ -47,37 +118,42 @@ void Foam::particleShifting::shift
 
     // At the free surface grad C is along the normal: no shift there
     const scalar a = coefficient_*sqr(h);
-    vectorField dx(gradC.size(), Zero);
-    forAll(gradC, i)
+    vectorField dx(n);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
     {
-        if (mag(gradC[i])*h <= threshold_)
-        {
-            dx[i] = -a*gradC[i];
-        }
+        dx[i] = (mag(gradC[i])*h <= threshold_) ? -a*gradC[i] : vector::zero;
     }
 
     if (fieldCorrection_)
     {
-        // dx_i . grad f_i = sum_j V_j (f_j - f_i) dx_i . grad_i W_ij
-        vectorField dU(dx.size(), Zero);
-        scalarField dRho(dx.size(), Zero), dE(dx.size(), Zero);
-        neighbours.forEachNeighbour
+        std::vector<fieldData> fd(n);
+        #pragma omp parallel for schedule(static)
+        for (label j = 0; j < n; ++j)
+        {
+            const vector& U = cloud.U[j];
+            fd[j] =
+                fieldData{U.x(), U.y(), U.z(), cloud.rho[j], cloud.e[j], V[j]};
+        }
+        vectorField dU(n);
+        scalarField dRho(n), dE(n);
+        neighbours.gather
         (
             cloud.x,
             kernel.rSupport2(),
-            [&](const label i, const label j, const vector& rij, const scalar r2)
-            {
-                scalar W, F;
-                kernel.WF(r2, W, F);
-                const scalar s = V[j]*F*(dx[i] & rij);
-                dU[i] += s*(cloud.U[j] - cloud.U[i]);
-                dRho[i] += s*(cloud.rho[j] - cloud.rho[i]);
-                dE[i] += s*(cloud.e[j] - cloud.e[i]);
-            }
+            correctionGather{fd.data(), dx.cdata(), kernel, dU, dRho, dE}
         );
-        cloud.U += dU;
-        cloud.rho += dRho;
-        cloud.e += dE;
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            cloud.U[i] += dU[i];
+            cloud.rho[i] += dRho[i];
+            cloud.e[i] += dE[i];
+        }
     }
-    cloud.x += dx;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        cloud.x[i] += dx[i];
+    }
 }

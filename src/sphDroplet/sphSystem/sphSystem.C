@@ -125,9 +125,11 @@ void Foam::sphSystem::updateNeighbours()
 
 Foam::label Foam::sphSystem::removeOutside()
 {
-    boolList keepFlags(cloud_.size(), true);
+    const label n = cloud_.size();
+    boolList keepFlags(n);
     bool allIn = true;
-    forAll(cloud_.x, i)
+    #pragma omp parallel for reduction(&&: allIn) schedule(static)
+    for (label i = 0; i < n; ++i)
     {
         keepFlags[i] = domain_.contains(cloud_.x[i]);
         allIn = allIn && keepFlags[i];
@@ -163,7 +165,9 @@ Foam::tmp<Foam::scalarField> Foam::sphSystem::pressure() const
 {
     tmp<scalarField> tp(new scalarField(cloud_.size()));
     scalarField& p = tp.ref();
-    forAll(p, i)
+    const label n = p.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
     {
         p[i] = eosPressure(cloud_.rho[i], cloud_.e[i]);
     }

@@ -1,6 +1,7 @@
 // The rates of the particles: the fused pair loop of the momentum,
 // continuity, energy and XSPH equations, and the surface-tension model's
 #include "sphSystem.H"
+#include "csfTerm.H"
 
 #include <vector>
 
@@ -16,7 +17,6 @@ void Foam::sphSystem::evaluateRates
     const scalar r2Max = kernel.rSupport2();
     const scalar W0 = kernel.Wtab(0);
     const bool continuity = (treatment_ == densityTreatment::continuity);
-    const bool viscous = (viscosity_->alpha() > 0 || viscosity_->beta() > 0);
 
     const vectorField& x = cloud_.x;
     const scalarField& m = cloud_.mass;
@@ -49,48 +49,75 @@ void Foam::sphSystem::evaluateRates
         c[i] = eos_->c(rhoPred[i], ePred[i]);
     }
 
-    // Pair loop, specialised for the options so the inner loop has no branch
+    // The surface-tension model's term joins the pair loop; a model without
+    // one adds its acceleration after it
+    const csfTerm* term =
+        surfaceTension_->pairTerm(cloud_, rhoPred, neighbours_, kernel);
+    if (term)
+    {
+        rateLoop(Upred, rhoPred, *term);
+    }
+    else
+    {
+        rateLoop(Upred, rhoPred, noPairTerm());
+        surfaceTension_->addAcceleration
+        (
+            cloud_, rhoPred, neighbours_, kernel, cloud_.dUdt
+        );
+    }
+
+    // Pair visits: the force loop, the density loop of numberDensity and
+    // the surface-tension loops
+    nPairs_ +=
+        (
+            (continuity ? 1 : 2)
+          + (term ? surfaceTension_->nTermLoops() : surfaceTension_->nLoops())
+        )*lastLoopPairs_;
+
+    if (!internalEnergy_)
+    {
+        cloud_.dedt = Zero;
+    }
+}
+
+
+template<class Term>
+void Foam::sphSystem::rateLoop
+(
+    const vectorField& Upred,
+    const scalarField& rhoPred,
+    const Term& term
+)
+{
+    // Specialised for the options so the inner loop has no branch
+    const bool continuity = (treatment_ == densityTreatment::continuity);
+    const bool viscous = (viscosity_->alpha() > 0 || viscosity_->beta() > 0);
     const bool xsph = xsphEpsilon_ > 0;
     if (continuity)
     {
         if (viscous)
         {
-            xsph ? forceLoop<true, true, true>(Upred, rhoPred)
-                 : forceLoop<true, true, false>(Upred, rhoPred);
+            xsph ? forceLoop<true, true, true>(Upred, rhoPred, term)
+                 : forceLoop<true, true, false>(Upred, rhoPred, term);
         }
         else
         {
-            xsph ? forceLoop<true, false, true>(Upred, rhoPred)
-                 : forceLoop<true, false, false>(Upred, rhoPred);
+            xsph ? forceLoop<true, false, true>(Upred, rhoPred, term)
+                 : forceLoop<true, false, false>(Upred, rhoPred, term);
         }
     }
     else
     {
         if (viscous)
         {
-            xsph ? forceLoop<false, true, true>(Upred, rhoPred)
-                 : forceLoop<false, true, false>(Upred, rhoPred);
+            xsph ? forceLoop<false, true, true>(Upred, rhoPred, term)
+                 : forceLoop<false, true, false>(Upred, rhoPred, term);
         }
         else
         {
-            xsph ? forceLoop<false, false, true>(Upred, rhoPred)
-                 : forceLoop<false, false, false>(Upred, rhoPred);
+            xsph ? forceLoop<false, false, true>(Upred, rhoPred, term)
+                 : forceLoop<false, false, false>(Upred, rhoPred, term);
         }
-    }
-
-    surfaceTension_->addAcceleration
-    (
-        cloud_, rhoPred, neighbours_, kernel, cloud_.dUdt
-    );
-
-    // Pair visits: the force loop, the density loop of numberDensity and
-    // the surface-tension loops
-    nPairs_ +=
-        ((continuity ? 1 : 2) + surfaceTension_->nLoops())*lastLoopPairs_;
-
-    if (!internalEnergy_)
-    {
-        cloud_.dedt = Zero;
     }
 }
 
@@ -112,11 +139,12 @@ struct alignas(64) pairData
 } // End anonymous namespace
 
 
-template<bool Continuity, bool Viscous, bool XSPH>
+template<bool Continuity, bool Viscous, bool XSPH, class Term>
 void Foam::sphSystem::forceLoop
 (
     const vectorField& Upred,
-    const scalarField& rhoPred
+    const scalarField& rhoPred,
+    const Term& term
 )
 {
     const label n = cloud_.size();
@@ -165,26 +193,31 @@ void Foam::sphSystem::forceLoop
         const pairData& di;
         const sphKernel& kernel;
         const pairData* __restrict__ pdp;
+        const Term& term;
         scalar h, eta2, halfEps, alpha, beta, twoMu, xiMu;
         scalar ax, ay, az;
         scalar de, drho, nsum;
         scalar xx, xy, xz;
         label count;
+        typename Term::accumulator t;
 
         accumulator
         (
             const pairData& di,
             const sphKernel& kernel,
             const pairData* __restrict__ pdp,
+            const Term& term,
+            const label i,
             scalar h, scalar eta2, scalar halfEps, scalar alpha, scalar beta,
             scalar twoMu, scalar xiMu
         )
         :
-            di(di), kernel(kernel), pdp(pdp),
+            di(di), kernel(kernel), pdp(pdp), term(term),
             h(h), eta2(eta2), halfEps(halfEps), alpha(alpha), beta(beta),
             twoMu(twoMu), xiMu(xiMu),
             ax(0), ay(0), az(0), de(0), drho(0), nsum(0),
-            xx(0), xy(0), xz(0), count(0)
+            xx(0), xy(0), xz(0), count(0),
+            t(term.begin(i))
         {}
 
         inline void add(const label j, const vector& rij, const scalar r2)
@@ -254,6 +287,7 @@ void Foam::sphSystem::forceLoop
                 xy -= w*vy;
                 xz -= w*vz;
             }
+            term.add(t, j, W, F, rij);
             ++count;
         }
     };
@@ -262,6 +296,7 @@ void Foam::sphSystem::forceLoop
     {
         const pairData* __restrict__ pdp;
         const sphKernel& kernel;
+        const Term& term;
         scalar h, eta2, halfEps, alpha, beta, twoMu, xiMu, W0;
         vectorField& dUdt;
         scalarField& drhodt;
@@ -274,14 +309,15 @@ void Foam::sphSystem::forceLoop
         {
             return accumulator
             (
-                pdp[i], kernel, pdp, h, eta2, halfEps, alpha, beta, twoMu,
-                xiMu
+                pdp[i], kernel, pdp, term, i, h, eta2, halfEps, alpha, beta,
+                twoMu, xiMu
             );
         }
 
         void end(const label i, const accumulator& a) const
         {
             dUdt[i] = vector(a.ax, a.ay, a.az);
+            term.end(i, a.t, pdp[i].rho, dUdt[i]);
             dedt[i] = a.de;
             if (Continuity)
             {
@@ -303,7 +339,7 @@ void Foam::sphSystem::forceLoop
         kernel.rSupport2(),
         gatherRates
         {
-            pdp, kernel, h, eta2, halfEps, alpha, beta, twoMuMorris, xiMu,
+            pdp, kernel, term, h, eta2, halfEps, alpha, beta, twoMuMorris, xiMu,
             W0,
             dUdt, drhodt, dedt, dxXSPH, nd, nNeigh
         }

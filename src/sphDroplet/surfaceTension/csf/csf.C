@@ -28,6 +28,28 @@ Foam::surfaceTensions::csf::csf(const dictionary& dict)
 }
 
 
+const Foam::csfTerm* Foam::surfaceTensions::csf::pairTerm
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel
+) const
+{
+    term_.prepare
+    (
+        cloud,
+        rho,
+        neighbours,
+        kernel,
+        threshold_/kernel.h(),
+        freeSurfaceFactor_*sigma_,
+        depthCorrection_
+    );
+    return &term_;
+}
+
+
 void Foam::surfaceTensions::csf::addAcceleration
 (
     const sphParticles& cloud,
@@ -37,19 +59,9 @@ void Foam::surfaceTensions::csf::addAcceleration
     vectorField& dUdt
 ) const
 {
-    scalarField c, kappa;
-    vectorField nrm;
-    curvature(cloud, rho, neighbours, kernel, c, nrm, kappa);
-
-    forAll(dUdt, i)
-    {
-        if (validNormal(nrm[i], kernel))
-        {
-            const scalar k =
-                depthCorrection_
-              ? surfaceCurvature(kappa[i], c[i], kernel)
-              : kappa[i];
-            dUdt[i] -= freeSurfaceFactor_*sigma_*k/rho[i]*nrm[i];
-        }
-    }
+    // The colour pass, then the curvature pass on its own
+    pairTerm(cloud, rho, neighbours, kernel)->addAcceleration
+    (
+        cloud, rho, neighbours, dUdt
+    );
 }

@@ -49,6 +49,7 @@ Description
 #define surfaceTensions_csf_H
 
 #include "surfaceTension.H"
+#include "csfTerm.H"
 
 namespace Foam
 {
@@ -69,6 +70,9 @@ class csf
     //- Carry the curvature from the particle's depth out to the surface
     bool depthCorrection_;
 
+    //- The curvature stage, summed in the rate loop
+    mutable csfTerm term_;
+
 public:
 
     TypeName("csf");
@@ -78,6 +82,20 @@ public:
     virtual label nLoops() const
     {
         return 2;
+    }
+
+    //- The colour pass; the curvature pass is the term's
+    virtual const csfTerm* pairTerm
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel
+    ) const;
+
+    virtual label nTermLoops() const
+    {
+        return 1;
     }
 
     virtual void addAcceleration
@@ -118,7 +136,7 @@ public:
         const sphKernel& kernel
     )
     {
-        return kappa/max(1 + 0.5*kappa*kernel.halfSpaceDepth(c), 0.5);
+        return csfTerm::surfaceCurvature(kappa, c, kernel);
     }
 };
 

@@ -35,6 +35,8 @@ Description
 namespace Foam
 {
 
+class csfTerm;
+
 class surfaceTension
 {
 protected:
@@ -116,6 +118,27 @@ public:
 
     //- Neighbour loops of addAcceleration (for pair counts)
     virtual label nLoops() const = 0;
+
+    //- The model's term of the rate loop (see csfTerm.H), prepared for the
+    //  cloud sorted by the neighbour list with densities rho, so that the
+    //  loop sums it with its own kernel evaluations; nullptr for a model
+    //  that adds its acceleration after the loop (addAcceleration)
+    virtual const csfTerm* pairTerm
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel
+    ) const
+    {
+        return nullptr;
+    }
+
+    //- Neighbour loops of pairTerm's preparation (for pair counts)
+    virtual label nTermLoops() const
+    {
+        return 0;
+    }
 
     //- Add the surface-tension acceleration to dUdt, for the cloud sorted
     //  by the neighbour list, with densities rho
