@@ -1,19 +1,54 @@
 #!/bin/bash
 # A run on 2 threads equals a serial run: the gather loops write to one
 # particle each and sum its neighbours in a fixed order, so the result does
-# not depend on the thread count (checked bit for bit).
+# not depend on the thread count (checked bit for bit). Twice: the small
+# collision as it is, and with the models of the validation cases (csf with
+# depthCorrection, Morris viscosity, particle shifting) for a few dozen
+# steps.
 . "$(dirname "$0")/common.sh"
 
-serial=$(newCase threads1) || exit 1
-(cd "$serial" && sphDropletFoam -threads 1 > log.sphDropletFoam 2>&1) \
-    || fail "serial run"
-grep -q "Threads: 1" "$serial/log.sphDropletFoam" || fail "thread count not logged"
+S=constant/sphProperties
 
-threaded=$(newCase threads2) || exit 1
-(cd "$threaded" && sphDropletFoam -threads 2 > log.sphDropletFoam 2>&1) \
-    || fail "threaded run"
-grep -q "Threads: 2" "$threaded/log.sphDropletFoam" || fail "thread count not logged"
+# setUp <case> <variant>
+setUp()
+{
+    local dir="$1"
+    case "$2" in
+        default) return 0 ;;
+        validationModels)
+            foamDictionary "$dir/$S" -entry surfaceTension \
+                -set "{ model csf; sigma 0.0728; depthCorrection true; }" &&
+            foamDictionary "$dir/$S" -entry viscosity \
+                -set "{ model morris; mu 0.001; }" &&
+            foamDictionary "$dir/$S" -entry particleShifting \
+                -set "{ coefficient 0.05; }" &&
+            foamDictionary "$dir/system/controlDict" -entry writeInterval \
+                -set 2e-08 &&
+            foamDictionary "$dir/system/controlDict" -entry endTime \
+                -set 4e-08 ;;
+    esac > /dev/null || fail "$2: set up $dir"
+}
 
-sameCloud "$serial/4e-07" "$threaded/4e-07" \
-    || fail "threaded run differs from the serial one"
-pass "2 threads equal 1 thread"
+for variant in default validationModels
+do
+    endTime=4e-07
+    [ "$variant" = default ] || endTime=4e-08
+
+    serial=$(newCase "threads1_$variant") || exit 1
+    setUp "$serial" "$variant"
+    (cd "$serial" && sphDropletFoam -threads 1 > log.sphDropletFoam 2>&1) \
+        || fail "$variant: serial run"
+    grep -q "Threads: 1" "$serial/log.sphDropletFoam" \
+        || fail "thread count not logged"
+
+    threaded=$(newCase "threads2_$variant") || exit 1
+    setUp "$threaded" "$variant"
+    (cd "$threaded" && sphDropletFoam -threads 2 > log.sphDropletFoam 2>&1) \
+        || fail "$variant: threaded run"
+    grep -q "Threads: 2" "$threaded/log.sphDropletFoam" \
+        || fail "thread count not logged"
+
+    sameCloud "$serial/$endTime" "$threaded/$endTime" \
+        || fail "$variant: the threaded run differs from the serial one"
+    pass "$variant: 2 threads equal 1 thread"
+done
