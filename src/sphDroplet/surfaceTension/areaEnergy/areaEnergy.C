@@ -149,7 +149,8 @@ Foam::surfaceTensions::areaEnergy::evaluate
     );
     s.phi.setSize(N);
     s.q.setSize(N);
-    forAll(g, i)
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < N; ++i)
     {
         const scalar mg = mag(g[i]);
         s.phi[i] = phi(mg, delta);

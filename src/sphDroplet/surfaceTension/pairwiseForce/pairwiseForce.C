@@ -246,7 +246,9 @@ void Foam::surfaceTensions::pairwiseForce::addPressure
     (
         pairSum(cloud, neighbours, [R](scalar r){ return r*force1(r, R); })
     );
-    forAll(p, i)
+    const label n = p.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
     {
         p[i] += strength_*rho[i]/(6*cloud.mass[i])*w[i];
     }
