@@ -1,5 +1,6 @@
 // The rates of the particles: the fused pair loop of the momentum,
-// continuity, energy and XSPH equations, and the surface-tension model's
+// continuity, energy and XSPH equations with the surface-tension model's
+// pair term (csf's curvature), or that model's own loops after it
 #include "sphSystem.H"
 #include "csfTerm.H"
 

@@ -19,6 +19,10 @@ Description
     force: momentum is conserved to the accuracy of the normals, not to
     round-off.
 
+    The colour pass is a neighbour loop of its own; the curvature and the
+    force are summed in the solver's rate loop (csfTerm), which evaluates
+    the kernel of each pair once for all its terms.
+
     kappa is the curvature of the colour's level set through the particle,
     which lies a depth d inside the surface: 2/(R - d) on a sphere, a bias
     of about dx/R. With depthCorrection the curvature is carried out to the
