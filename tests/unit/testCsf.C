@@ -1,0 +1,119 @@
+// csf: the curvature term summed in the rate loop (csfTerm) gives the force
+// of the curvature that csf::curvature reports (and sphModelFields writes)
+#include "csf.H"
+#include "sphSystem.H"
+#include "testHelpers.H"
+#include <gtest/gtest.h>
+
+using namespace Foam;
+
+namespace
+{
+
+const boundBox bigBox(vector::uniform(-1), vector::uniform(1));
+const scalar dx = 1e-6;
+
+//- A drop of radius 5 dx cut from the lattice, its density varied
+sphParticles drop()
+{
+    DynamicList<vector> pts;
+    for (label i = -6; i <= 6; ++i)
+    for (label j = -6; j <= 6; ++j)
+    for (label k = -6; k <= 6; ++k)
+    {
+        const vector p(dx*vector(i, j, k));
+        if (mag(p) < 5*dx) pts.append(p);
+    }
+    sphParticles cloud(sphTest::cloudAt(pts, dx));
+    forAll(cloud.rho, i)
+    {
+        cloud.rho[i] *= 1 + 0.01*std::sin(1e6*cloud.x[i].x() + 3*i);
+    }
+    return cloud;
+}
+
+std::string text(const std::string& surfaceTension)
+{
+    return sphTest::sphPropertiesText("continuity")
+      + " surfaceTension { " + surfaceTension + " }";
+}
+
+const std::string csfEntries =
+    "model csf; sigma 0.0728; depthCorrection true;";
+
+} // End anonymous namespace
+
+
+TEST(csf, accelerationIsThatOfItsCurvature)
+{
+    sphSystem sph
+    (
+        sphTest::dictFromString(text(csfEntries)), drop(), dx, bigBox
+    );
+    sph.start();
+    const sphParticles& cloud = sph.cloud();
+    const auto& model =
+        dynamic_cast<const surfaceTensions::csf&>(sph.surfaceTensionModel());
+
+    vectorField a(cloud.size(), Zero);
+    model.addAcceleration
+    (
+        cloud, cloud.rho, sph.neighbours(), sph.kernel(), a
+    );
+
+    scalarField c, kappa;
+    vectorField n;
+    model.curvature
+    (
+        cloud, cloud.rho, sph.neighbours(), sph.kernel(), c, n, kappa
+    );
+    label nSurface = 0;
+    scalar aMax = 0;
+    forAll(a, i)
+    {
+        vector ref(Zero);
+        if (model.validNormal(n[i], sph.kernel()))
+        {
+            ++nSurface;
+            const scalar k = surfaceTensions::csf::surfaceCurvature
+            (
+                kappa[i], c[i], sph.kernel()
+            );
+            ref = -2*0.0728*k/cloud.rho[i]*n[i];
+        }
+        aMax = max(aMax, mag(ref));
+        EXPECT_LE(mag(a[i] - ref), 1e-12*mag(ref)) << i;
+    }
+    EXPECT_GT(nSurface, 100);
+    EXPECT_GT(aMax, 0);
+}
+
+
+TEST(csf, rateLoopAddsTheTerm)
+{
+    // The rates with csf less those without it are csf's acceleration
+    sphSystem withCsf
+    (
+        sphTest::dictFromString(text(csfEntries)), drop(), dx, bigBox
+    );
+    sphSystem without
+    (
+        sphTest::dictFromString(text("model none;")), drop(), dx, bigBox
+    );
+    withCsf.start();
+    without.start();
+    const sphParticles& cloud = withCsf.cloud();
+    vectorField a(cloud.size(), Zero);
+    withCsf.surfaceTensionModel().addAcceleration
+    (
+        cloud, cloud.rho, withCsf.neighbours(), withCsf.kernel(), a
+    );
+    const scalar aMax = max(mag(a));
+    EXPECT_GT(aMax, 0);
+    forAll(a, i)
+    {
+        ASSERT_EQ(cloud.origId[i], without.cloud().origId[i]);
+        const vector d(cloud.dUdt[i] - without.cloud().dUdt[i]);
+        EXPECT_LE(mag(d - a[i]), 1e-9*aMax) << i;
+    }
+}
