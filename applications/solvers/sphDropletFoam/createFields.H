@@ -60,6 +60,9 @@ if (logInterval < 1)
         << exit(FatalIOError);
 }
 
+// The processors' regions of a parallel run
+const sphDecomposition decomposition(mesh);
+
 const word cloudName("sphCloud");
 const sphCloudIO cloudIO(runTime, cloudName);
 const bool restarting = cloudIO.found();
@@ -93,10 +96,13 @@ if (restarting)
 else
 {
     sph.cloud() = drops.particles(dropletProperties, mesh, sph.eos().rho0());
+    decomposition.distribute(sph.cloud());
+    decomposition.exchange(sph.cloud(), sph.haloWidth());
     sph.start();
+    sph.dropHalo();
 }
 
-if (sph.cloud().size() == 0)
+if (returnReduce(sph.cloud().size(), sumOp<label>()) == 0)
 {
     FatalIOErrorInFunction(dropletProperties)
         << "No particles in " << dropletProperties.name() << nl
@@ -118,5 +124,6 @@ const sphCloudObject cloudObject
         true
     ),
     sph,
-    drops
+    drops,
+    decomposition
 );

@@ -14,8 +14,9 @@ const scalar left =
 Info<< "Time = " << runTime.timeName() << nl << nl
     << "deltaT = " << runTime.deltaTValue()
     << "  step = " << sph.stepIndex()
-    << "  nParticles = " << sph.cloud().size()
-    << "  kineticEnergy = " << sph.cloud().kineticEnergy() << " J"
+    << "  nParticles = " << returnReduce(sph.cloud().size(), sumOp<label>())
+    << "  kineticEnergy = "
+    << returnReduce(sph.cloud().kineticEnergy(), sumOp<scalar>()) << " J"
     << nl
     << "Progress = " << 100*done << " %"
     << "  estimated time left = " << left << " s" << nl

@@ -10,7 +10,7 @@ if (adjustTimeStep)
     (
         min
         (
-            sph.stableDeltaT(maxCo),
+            returnReduce(sph.stableDeltaT(maxCo), minOp<scalar>()),
             (sph.stepIndex() > startStep || restarting ? 1.2 : 1.0)
            *runTime.deltaTValue()
         ),

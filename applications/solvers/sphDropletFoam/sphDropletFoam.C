@@ -16,6 +16,9 @@ Description
     constant/dropletProperties and the background mesh constant/polyMesh,
     which bounds the domain.
 
+    In parallel (decomposePar, mpirun -np N sphDropletFoam -parallel) each
+    processor owns the particles in its cells (sphDecomposition).
+
     Output at each write time: the lagrangian cloud
     <time>/lagrangian/sphCloud, VTK/sphCloud_<time>.vtp with VTK/sphCloud.pvd,
     and the histories postProcessing/energy and postProcessing/conservation.
@@ -36,6 +39,7 @@ Description
 #include "sphCloudObject.H"
 #include "sphRunawayGuard.H"
 #include "sphAtomicWrite.H"
+#include "sphDecomposition.H"
 
 #include <omp.h>
 #include <chrono>
@@ -50,7 +54,6 @@ int main(int argc, char *argv[])
     (
         "SPH solver for collisions of liquid drops in vacuum"
     );
-    argList::noParallel();
     argList::addOption
     (
         "threads",
@@ -96,7 +99,8 @@ int main(int argc, char *argv[])
     history.write(sph.cloud(), sph.surfaceEnergy());
     if (!restarting)
     {
-        vtkWriter.write(sph.cloud(), sph.pressure());
+        const sphParticles all(decomposition.gather(sph.cloud(), sph.pressure()));
+        vtkWriter.write(all, all.p);
     }
 
     const scalar startTime = runTime.value();
@@ -116,10 +120,13 @@ int main(int argc, char *argv[])
         const scalar dt = runTime.deltaTValue();
         sph.kick(0.5*dt);           // U, e, rho: half a step, the last rates
         sph.drift(dt);              // x: a step with the XSPH velocity
+        decomposition.exchange(sph.cloud(), sph.haloWidth());
+                                    // parallel: to the new owner; halo in
         sph.searchNeighbours();     // leave the domain, bin and sort, shift
         sph.computeRates(0.5*dt);   // rates of the end-of-step prediction
         sph.kick(0.5*dt);           // U, e, rho: the second half
         sph.endStep();              // density re-initialisation when due
+        sph.dropHalo();             // parallel: halo out
 
         // A runaway stops before this state reaches a file
         guard.check(sph);
@@ -139,8 +146,10 @@ int main(int argc, char *argv[])
         }
     }
 
-    Info<< "Particles removed: " << sph.nRemoved()
-        << " (mass " << sph.massRemoved() << " kg)" << nl;
+    Info<< "Particles removed: "
+        << returnReduce(sph.nRemoved(), sumOp<label>())
+        << " (mass " << returnReduce(sph.massRemoved(), sumOp<scalar>())
+        << " kg)" << nl;
     Info<< "End\n" << endl;
 
     return 0;

@@ -15,7 +15,8 @@ forAll(cells, i)
 {
     inMesh[i] = (cells[i] >= 0);
 }
-if (sph.removeParticles(inMesh, "that left the mesh"))
+// The check is collective: a parallel run's guard reduces over processors
+if (returnReduce(sph.removeParticles(inMesh, "that left the mesh"), sumOp<label>()))
 {
     // Removal reorders the cloud
     cells = findCells();
@@ -31,7 +32,11 @@ cloudIO.write
     sph.stepIndex(),
     runTime.deltaTValue()
 );
-vtkWriter.write(sph.cloud(), p);
+{
+    // The master writes the cloud of all processors
+    const sphParticles all(decomposition.gather(sph.cloud(), p));
+    vtkWriter.write(all, all.p);
+}
 
 // What Time::write writes besides uniform/time (which the cloud
 // writer staged), in place

@@ -304,10 +304,20 @@ Foam::sphParticles Foam::dropletSet::particles
             drop.origId[k] = nTotal + k;
         }
 
-        // Inside the mesh
+        // Inside the mesh (of some processor, in a parallel run)
+        boolList inMesh(drop.size());
         forAll(drop.x, k)
         {
-            if (mesh.findCell(drop.x[k]) < 0)
+            inMesh[k] = (mesh.findCell(drop.x[k]) >= 0);
+        }
+        if (Pstream::parRun())
+        {
+            Pstream::listCombineGather(inMesh, orEqOp<bool>());
+            Pstream::listCombineScatter(inMesh);
+        }
+        forAll(drop.x, k)
+        {
+            if (!inMesh[k])
             {
                 FatalIOErrorInFunction(dropDict)
                     << "Drop 'drops/" << names_[d] << "' in " << dict.name()

@@ -1,4 +1,5 @@
 #include "sphRunawayGuard.H"
+#include "PstreamReduceOps.H"
 #include "sphDictionaryCheck.H"
 #include "mathematicalConstants.H"
 
@@ -30,7 +31,7 @@ Foam::sphRunawayGuard::sphRunawayGuard
     maxMach_(1),
     maxDensityRatio_(2),
     maxMassLoss_(0.5),
-    startMass_(sph.cloud().totalMass()),
+    startMass_(returnReduce(sph.cloud().totalMass(), sumOp<scalar>())),
     startStableDeltaT_(sph.stableDeltaT(maxCo)),
     maxCo_(maxCo)
 {
@@ -138,16 +139,24 @@ void Foam::sphRunawayGuard::check(const sphSystem& sph) const
         rhoMin = min(rhoMin, c.rho[i]);
         mass += c.mass[i];
     }
+    // Over the processors of a parallel run
+    reduce(nonFinite, sumOp<label>());
+    reduce(u2Max, maxOp<scalar>());
+    reduce(a2Max, maxOp<scalar>());
+    reduce(rhoMax, maxOp<scalar>());
+    reduce(rhoMin, minOp<scalar>());
+    reduce(mass, sumOp<scalar>());
+    const label nAll = returnReduce(n, sumOp<label>());
 
     if (nonFinite)
     {
         OStringStream os;
-        os  << nonFinite << " of " << n << " particles hold non-finite"
+        os  << nonFinite << " of " << nAll << " particles hold non-finite"
             << " (NaN or Inf) positions, velocities, densities, energies or"
             << " rates";
         stop(sph, os.str(), timeStepRemedy(sph));
     }
-    if (n && (rhoMin <= 0 || rhoMax > maxDensityRatio_*rho0))
+    if (nAll && (rhoMin <= 0 || rhoMax > maxDensityRatio_*rho0))
     {
         OStringStream os;
         os  << "density range [" << rhoMin << ", " << rhoMax << "] kg/m^3"

@@ -6,9 +6,36 @@ namespace Foam
 }
 
 
+bool Foam::sphCloudObject::gather() const
+{
+    if (Pstream::parRun() && gatheredStep_ != system_.stepIndex())
+    {
+        gathered_ = decomposition_.gather(system_.cloud(), system_.pressure());
+        gatheredStep_ = system_.stepIndex();
+    }
+    return Pstream::master();
+}
+
+
+const Foam::sphParticles& Foam::sphCloudObject::cloud() const
+{
+    return Pstream::parRun() ? gathered_ : system_.cloud();
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::sphCloudObject::pressure() const
+{
+    if (Pstream::parRun())
+    {
+        return tmp<scalarField>(new scalarField(gathered_.p));
+    }
+    return system_.pressure();
+}
+
+
 const Foam::clusterAnalysis& Foam::sphCloudObject::clusters() const
 {
-    const sphParticles& cloud = system_.cloud();
+    const sphParticles& cloud = this->cloud();
     if
     (
         !clusters_

@@ -11,6 +11,11 @@ Description
     collision parameters and the cluster analysis of the current step
     (computed once per step for all function objects). It writes nothing.
 
+    In a parallel run the function objects analyse the cloud of all
+    processors, gathered on the master: every processor calls gather()
+    (once a step, collectively), and only the master, for which it returns
+    true, goes on with cloud(), pressure() and clusters().
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef sphCloudObject_H
@@ -21,6 +26,7 @@ Description
 #include "dropletSet.H"
 #include "clusterAnalysis.H"
 #include "collisionParameters.H"
+#include "sphDecomposition.H"
 
 namespace Foam
 {
@@ -31,7 +37,12 @@ class sphCloudObject
 {
     const sphSystem& system_;
     const dropletSet& drops_;
+    const sphDecomposition& decomposition_;
     const collisionParameters params_;
+
+    //- The gathered cloud of a parallel run (with its pressure in p)
+    mutable sphParticles gathered_;
+    mutable label gatheredStep_;
 
     //- Cluster analysis of the current step, shared by function objects
     mutable autoPtr<clusterAnalysis> clusters_;
@@ -46,13 +57,17 @@ public:
     (
         const IOobject& io,
         const sphSystem& system,
-        const dropletSet& drops
+        const dropletSet& drops,
+        const sphDecomposition& decomposition
     )
     :
         regIOobject(io),
         system_(system),
         drops_(drops),
+        decomposition_(decomposition),
         params_(drops, system.eos().rho0()),
+        gathered_(),
+        gatheredStep_(-1),
         clusters_(),
         clusterStep_(-1),
         clusterSize_(-1)
@@ -74,6 +89,16 @@ public:
     }
 
     //- Clusters of the current particles, linked within the kernel support
+    //- Gather the cloud on the master (a parallel run; every processor
+    //  calls it); true where the analysis goes on
+    bool gather() const;
+
+    //- The cloud of all processors
+    const sphParticles& cloud() const;
+
+    //- Its pressure (that of sphSystem::pressure)
+    tmp<scalarField> pressure() const;
+
     const clusterAnalysis& clusters() const;
 
     virtual bool writeData(Ostream&) const

@@ -1,10 +1,15 @@
 #include "sphHistory.H"
 #include "OSspecific.H"
+#include "PstreamReduceOps.H"
 
 Foam::sphHistory::sphHistory(const Time& runTime)
 :
     runTime_(runTime)
 {
+    if (!Pstream::master())
+    {
+        return;
+    }
     const fileName base(runTime.globalPath()/"postProcessing");
     const word start(runTime.timeName());
 
@@ -40,15 +45,23 @@ void Foam::sphHistory::write
     const scalar surfaceEnergy
 )
 {
-    const scalar ke = cloud.kineticEnergy();
-    const scalar ie = cloud.internalEnergy();
-    const vector mom = cloud.momentum();
+    // Sums over the processors of a parallel run, written by the master
+    const scalar ke = returnReduce(cloud.kineticEnergy(), sumOp<scalar>());
+    const scalar ie = returnReduce(cloud.internalEnergy(), sumOp<scalar>());
+    const vector mom = returnReduce(cloud.momentum(), sumOp<vector>());
+    const scalar mass = returnReduce(cloud.totalMass(), sumOp<scalar>());
+    const label n = returnReduce(cloud.size(), sumOp<label>());
+    const scalar es = returnReduce(surfaceEnergy, sumOp<scalar>());
+    if (!Pstream::master())
+    {
+        return;
+    }
 
     energyFile_()
-        << runTime_.value() << tab << ke << tab << ie << tab << ke + ie + surfaceEnergy
-        << tab << surfaceEnergy << endl;
+        << runTime_.value() << tab << ke << tab << ie << tab << ke + ie + es
+        << tab << es << endl;
     conservationFile_()
-        << runTime_.value() << tab << cloud.totalMass() << tab
+        << runTime_.value() << tab << mass << tab
         << mom.x() << tab << mom.y() << tab << mom.z() << tab
-        << cloud.size() << endl;
+        << n << endl;
 }

@@ -82,7 +82,8 @@ Foam::sphVTKWriter::sphVTKWriter(const Time& runTime, const word& cloudName)
 
 Foam::fileName Foam::sphVTKWriter::dir() const
 {
-    return runTime_.path()/"VTK";
+    // A parallel run's master writes the gathered cloud in the case itself
+    return runTime_.globalPath()/"VTK";
 }
 
 
@@ -92,6 +93,10 @@ void Foam::sphVTKWriter::write
     const scalarField& p
 ) const
 {
+    if (!Pstream::master())
+    {
+        return;
+    }
     mkDir(dir());
 
     const label n = cloud.size();

@@ -1,4 +1,5 @@
 #include "sphParticles.H"
+#include "Pstream.H"
 
 namespace
 {
@@ -23,7 +24,8 @@ void reorderList(ListType& list, const Foam::labelList& newToOld)
 // Every per-particle array, once: keeps resize, reorder and append in step
 #define SPH_FOR_ALL_ARRAYS(OP)                                                 \
     OP(x); OP(U); OP(rho); OP(e); OP(mass); OP(dropId); OP(origId);            \
-    OP(dUdt); OP(drhodt); OP(dedt); OP(dxXSPH); OP(p); OP(c); OP(n);
+    OP(procId); OP(dUdt); OP(drhodt); OP(dedt); OP(dxXSPH); OP(p); OP(c);      \
+    OP(n);
 
 
 Foam::sphParticles Foam::sphParticles::cube
@@ -45,6 +47,7 @@ Foam::sphParticles Foam::sphParticles::cube
         cloud.mass[k] = rho0*pow3(dx);
         cloud.dropId[k] = 0;
         cloud.origId[k] = k;
+        cloud.procId[k] = Pstream::myProcNo();
         ++k;
     }
     return cloud;
@@ -55,7 +58,8 @@ void Foam::sphParticles::setSize(const label n)
 {
     x.setSize(n, Zero); U.setSize(n, Zero); rho.setSize(n, Zero);
     e.setSize(n, Zero); mass.setSize(n, Zero); dropId.setSize(n, -1);
-    origId.setSize(n, -1); dUdt.setSize(n, Zero); drhodt.setSize(n, Zero);
+    origId.setSize(n, -1); procId.setSize(n, Pstream::myProcNo());
+    dUdt.setSize(n, Zero); drhodt.setSize(n, Zero);
     dedt.setSize(n, Zero); dxXSPH.setSize(n, Zero); p.setSize(n, Zero);
     c.setSize(n, Zero);
     this->n.setSize(n, Zero);
@@ -91,6 +95,34 @@ void Foam::sphParticles::append(const sphParticles& other)
     #define SPH_APPEND(a) a.append(other.a)
     SPH_FOR_ALL_ARRAYS(SPH_APPEND)
     #undef SPH_APPEND
+}
+
+
+Foam::sphParticles Foam::sphParticles::subset(const labelUList& idx) const
+{
+    sphParticles sub;
+    #define SPH_SUBSET(a)                                                      \
+        sub.a.setSize(idx.size());                                             \
+        forAll(idx, k) { sub.a[k] = a[idx[k]]; }
+    SPH_FOR_ALL_ARRAYS(SPH_SUBSET)
+    #undef SPH_SUBSET
+    return sub;
+}
+
+
+void Foam::sphParticles::write(Ostream& os) const
+{
+    #define SPH_WRITE(a) os << a
+    SPH_FOR_ALL_ARRAYS(SPH_WRITE)
+    #undef SPH_WRITE
+}
+
+
+void Foam::sphParticles::read(Istream& is)
+{
+    #define SPH_READ(a) is >> a
+    SPH_FOR_ALL_ARRAYS(SPH_READ)
+    #undef SPH_READ
 }
 
 

@@ -26,6 +26,8 @@ SourceFiles
 #include "scalarField.H"
 #include "labelList.H"
 #include "boolList.H"
+#include "Istream.H"
+#include "Ostream.H"
 
 namespace Foam
 {
@@ -56,6 +58,10 @@ public:
 
         //- Index at creation, unchanged by reordering
         labelList origId;
+
+        //- Processor that owns the particle; in a parallel run another
+        //  processor's number marks a halo copy of its particle
+        labelList procId;
 
 
     // Rates of the last evaluation
@@ -107,6 +113,13 @@ public:
 
         //- Append the particles of another cloud
         void append(const sphParticles& other);
+
+        //- The particles idx, as a new cloud
+        sphParticles subset(const labelUList& idx) const;
+
+        //- Every array to a stream (for Pstream), and back
+        void write(Ostream& os) const;
+        void read(Istream& is);
 
         //- Total mass
         scalar totalMass() const;

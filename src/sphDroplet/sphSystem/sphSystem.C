@@ -1,4 +1,5 @@
 #include "sphSystem.H"
+#include "Pstream.H"
 #include "sphDictionaryCheck.H"
 #include "Switch.H"
 
@@ -178,6 +179,32 @@ Foam::tmp<Foam::scalarField> Foam::sphSystem::pressure() const
         cloud_, cloud_.rho, neighbours_, kernel_(), p
     );
     return tp;
+}
+
+
+Foam::scalar Foam::sphSystem::haloWidth() const
+{
+    const label nChained =
+        (shifting_.active() ? shifting_.nLoops() : 0)
+      + 1 + surfaceTension_->nLoops()
+      + reinit_->nLoops();
+    return nChained*kernel_->rSupport();
+}
+
+
+void Foam::sphSystem::dropHalo()
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    boolList owned(cloud_.size());
+    forAll(owned, i)
+    {
+        owned[i] = (cloud_.procId[i] == Pstream::myProcNo());
+    }
+    cloud_.keep(owned);
+    updateNeighbours();
 }
 
 

@@ -246,6 +246,15 @@ public:
         //- Pressure of the current density and energy
         tmp<scalarField> pressure() const;
 
+        //- Width of the halo of another processor's particles that the
+        //  owned particles' step depends on: a kernel support for each
+        //  chained pass (shifting, the rates, the re-initialisation)
+        scalar haloWidth() const;
+
+        //- Drop the halo copies of other processors' particles and rebuild
+        //  the neighbour list of the owned ones
+        void dropHalo();
+
         //- Surface energy of the surface-tension model [J] (0 without a
         //  potential)
         scalar surfaceEnergy() const;

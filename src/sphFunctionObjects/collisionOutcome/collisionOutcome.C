@@ -56,8 +56,12 @@ Foam::functionObjects::collisionOutcome::collisionOutcome
 bool Foam::functionObjects::collisionOutcome::execute()
 {
     const sphCloudObject& obj = cloud();
+    if (!obj.gather())
+    {
+        return true;
+    }
     const sphSystem& sph = obj.system();
-    const sphParticles& c = sph.cloud();
+    const sphParticles& c = obj.cloud();
     const collisionParameters& par = obj.parameters();
     const clusterAnalysis& ca = obj.clusters();
     const List<sphCluster>& clusters = ca.clusters();
@@ -136,7 +140,7 @@ bool Foam::functionObjects::collisionOutcome::execute()
     ];
 
     // Centre pressure of the largest drop, while it is one body
-    const scalarField p(sph.pressure());
+    const scalarField p(obj.pressure());
     const scalar pc = dropPressure::centrePressure
     (
         c, p, sph.kernel(), ca.clusterOf(), 0, clusters[0].centre
@@ -202,6 +206,11 @@ bool Foam::functionObjects::collisionOutcome::execute()
 
 void Foam::functionObjects::collisionOutcome::writeSummary() const
 {
+    // The master alone analyses a parallel run's gathered cloud
+    if (!Pstream::master())
+    {
+        return;
+    }
     const sphCloudObject& obj = cloud();
     const sphSystem& sph = obj.system();
     const collisionParameters& par = obj.parameters();

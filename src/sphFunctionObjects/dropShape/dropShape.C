@@ -32,6 +32,10 @@ Foam::functionObjects::dropShape::dropShape
 bool Foam::functionObjects::dropShape::execute()
 {
     const sphCloudObject& obj = cloud();
+    if (!obj.gather())
+    {
+        return true;
+    }
     const List<sphCluster>& clusters = obj.clusters().clusters();
     if (clusters.empty())
     {
@@ -60,7 +64,7 @@ bool Foam::functionObjects::dropShape::execute()
         << big.semiAxes.z() << tab
         << big.centre.x() << tab << big.centre.y() << tab
         << big.centre.z() << tab
-        << big.mass/sum(obj.system().cloud().mass) << tab
+        << big.mass/sum(obj.cloud().mass) << tab
         << clusters.size() << tab
         << aFixed.x() << tab << aFixed.y() << tab << aFixed.z() << endl;
 

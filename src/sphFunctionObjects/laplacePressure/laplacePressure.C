@@ -34,10 +34,14 @@ Foam::functionObjects::laplacePressure::laplacePressure
 bool Foam::functionObjects::laplacePressure::execute()
 {
     const sphCloudObject& obj = cloud();
+    if (!obj.gather())
+    {
+        return true;
+    }
     const sphSystem& sph = obj.system();
     const clusterAnalysis& ca = obj.clusters();
     const List<sphCluster>& clusters = ca.clusters();
-    const scalarField p(sph.pressure());
+    const scalarField p(obj.pressure());
 
     OFstream& os = file();
     os  << time_.value();
@@ -49,11 +53,11 @@ bool Foam::functionObjects::laplacePressure::execute()
         {
             const scalar dp = dropPressure::centrePressure
             (
-                sph.cloud(), p, sph.kernel(), ca.clusterOf(), k,
+                obj.cloud(), p, sph.kernel(), ca.clusterOf(), k,
                 clusters[k].centre
             ) - pFar_;
             const scalar R =
-                dropPressure::clusterRadius(sph.cloud(), ca.clusterOf(), k);
+                dropPressure::clusterRadius(obj.cloud(), ca.clusterOf(), k);
             const scalar sigma = dp*R/2;
             const scalar sigmaEq21 = dp*R;
             if (k == 0)

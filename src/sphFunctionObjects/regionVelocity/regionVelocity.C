@@ -62,7 +62,11 @@ Foam::functionObjects::regionVelocity::regionVelocity
 bool Foam::functionObjects::regionVelocity::execute()
 {
     const sphCloudObject& obj = cloud();
-    const sphParticles& c = obj.system().cloud();
+    if (!obj.gather())
+    {
+        return true;
+    }
+    const sphParticles& c = obj.cloud();
     const clusterAnalysis& ca = obj.clusters();
     const List<sphCluster>& clusters = ca.clusters();
     const labelList& clusterOf = ca.clusterOf();
