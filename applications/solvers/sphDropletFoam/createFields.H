@@ -83,7 +83,7 @@ if (restarting)
     label restartStep = 0;
     scalar restartDeltaT = runTime.deltaTValue();
     scalar restartTime = runTime.value();
-    cloudIO.read(sph.cloud(), restartStep, restartDeltaT, restartTime);
+    cloudIO.read(mesh, sph.cloud(), restartStep, restartDeltaT, restartTime);
     sph.restart(restartStep);
 
     // The exact time and step of the interrupted run, not their rounded

@@ -7,6 +7,8 @@
 #include "OFstream.H"
 #include "IFstream.H"
 #include "cloud.H"
+#include "passiveParticleCloud.H"
+#include "IOPosition.H"
 #include "sphAtomicWrite.H"
 #include "OSspecific.H"
 
@@ -239,12 +241,14 @@ void Foam::sphCloudIO::purge() const
 
 bool Foam::sphCloudIO::found() const
 {
-    return isFile(runTime_.timePath()/cloudDir()/"positions");
+    const fileName dir(runTime_.timePath()/cloudDir());
+    return isFile(dir/"positions") || isFile(dir/"coordinates");
 }
 
 
 void Foam::sphCloudIO::read
 (
+    const polyMesh& mesh,
     sphParticles& cloud,
     label& stepIndex,
     scalar& deltaT,
@@ -252,39 +256,38 @@ void Foam::sphCloudIO::read
 ) const
 {
     const fileName local(cloudDir());
-    const fileName file(runTime_.timePath()/local/"positions");
 
-    IFstream is(file);
-    if (!is.good())
-    {
-        FatalErrorInFunction
-            << "Cannot read the cloud positions " << file << nl
-            << exit(FatalError);
-    }
-
-    IOobject io
+    // The positions through OpenFOAM's own particle reader: the legacy
+    // positions (this writer's, reconstructPar's) or else the barycentric
+    // coordinates, which decomposePar writes under a cloudProperties that
+    // still says positions (so the geometry is taken from the files)
+    passiveParticleCloud particles
     (
-        "positions",
-        runTime_.timeName(),
-        local,
-        runTime_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
+        mesh, cloudName_, IDLList<passiveParticle>()
     );
-    io.readHeader(is);
-
-    label n = 0;
-    is >> n;
-    cloud.setSize(n);
-    is.readBegin("positions");
-    for (label i = 0; i < n; ++i)
     {
-        label celli;
-        is >> cloud.x[i] >> celli;
+        const bool legacy =
+            isFile(runTime_.timePath()/local/"positions");
+        IOPosition<passiveParticleCloud> io
+        (
+            particles,
+            legacy
+          ? cloud::geometryType::POSITIONS
+          : cloud::geometryType::COORDINATES
+        );
+        Istream& is = io.readStream(word::null, true);
+        io.readData(is, particles);
+        io.close();
     }
-    is.readEnd("positions");
-    is.check(FUNCTION_NAME);
+    const label n = particles.size();
+    cloud.setSize(n);
+    {
+        label i = 0;
+        for (const passiveParticle& p : particles)
+        {
+            cloud.x[i++] = p.position();
+        }
+    }
 
     readField(runTime_, local, "U", n, cloud.U);
     readField(runTime_, local, "rho", n, cloud.rho);

@@ -30,6 +30,7 @@ Description
 #define sphCloudIO_H
 
 #include "sphParticles.H"
+#include "polyMesh.H"
 #include "Time.H"
 
 #include <deque>
@@ -73,6 +74,7 @@ public:
     //  last time step and the exact time value from uniform/sphState
     void read
     (
+        const polyMesh& mesh,
         sphParticles& cloud,
         label& stepIndex,
         scalar& deltaT,
