@@ -91,7 +91,8 @@ if (restarting)
     runTime.setTime(restartTime, runTime.timeIndex());
     runTime.setDeltaT(restartDeltaT, false);
     Info<< "Restart at step " << restartStep << " with "
-        << sph.cloud().size() << " particles" << nl << endl;
+        << returnReduce(sph.cloud().size(), sumOp<label>()) << " particles"
+        << nl << endl;
 }
 else
 {

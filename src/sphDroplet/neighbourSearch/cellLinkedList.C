@@ -6,7 +6,9 @@ Foam::cellLinkedList::cellLinkedList(const scalar rSupport, const label reach)
 :
     cellSize_(rSupport/reach),
     reach_(reach),
-    origin_(Zero),
+    ix0_(0),
+    iy0_(0),
+    iz0_(0),
     nx_(1),
     ny_(1),
     nz_(1),
@@ -34,19 +36,26 @@ void Foam::cellLinkedList::build(const vectorField& x, labelList& newToOld)
         return;
     }
 
+    // Cells of a grid fixed in space, so that a particle's cell does not
+    // depend on the other particles (a processor bins as the serial run)
+    const scalar inv = 1.0/cellSize_;
+    auto gridCell = [inv](const scalar xi)
+    {
+        return label(std::floor(xi*inv));
+    };
     boundBox bb(x, false);
-    origin_ = bb.min();
-    const vector span(bb.span());
-
-    nx_ = label(span.x()/cellSize_) + 1;
-    ny_ = label(span.y()/cellSize_) + 1;
-    nz_ = label(span.z()/cellSize_) + 1;
+    ix0_ = gridCell(bb.min().x());
+    iy0_ = gridCell(bb.min().y());
+    iz0_ = gridCell(bb.min().z());
+    nx_ = gridCell(bb.max().x()) - ix0_ + 1;
+    ny_ = gridCell(bb.max().y()) - iy0_ + 1;
+    nz_ = gridCell(bb.max().z()) - iz0_ + 1;
 
     const double nCellsD = double(nx_)*double(ny_)*double(nz_);
     if (nCellsD > 2.0e8)
     {
         FatalErrorInFunction
-            << "The particles span " << span << " m: " << nCellsD
+            << "The particles span " << bb.span() << " m: " << nCellsD
             << " search cells of " << cellSize_ << " m are too many."
             << " Shrink the mesh so that strays are removed sooner."
             << exit(FatalError);
@@ -56,14 +65,12 @@ void Foam::cellLinkedList::build(const vectorField& x, labelList& newToOld)
 
     // Cell of each particle
     labelList cellOfOld(nParticles);
-    const scalar inv = 1.0/cellSize_;
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < nParticles; ++i)
     {
-        const vector d((x[i] - origin_)*inv);
-        const label ix = min(label(d.x()), nx_ - 1);
-        const label iy = min(label(d.y()), ny_ - 1);
-        const label iz = min(label(d.z()), nz_ - 1);
+        const label ix = gridCell(x[i].x()) - ix0_;
+        const label iy = gridCell(x[i].y()) - iy0_;
+        const label iz = gridCell(x[i].z()) - iz0_;
         cellOfOld[i] = ix + nx_*(iy + ny_*iz);
     }
 
@@ -85,5 +92,34 @@ void Foam::cellLinkedList::build(const vectorField& x, labelList& newToOld)
     {
         const label k = fill[cellOfOld[i]]++;
         newToOld[k] = i;
+    }
+}
+
+
+void Foam::cellLinkedList::build
+(
+    const vectorField& x,
+    const labelUList& key,
+    labelList& newToOld
+)
+{
+    build(x, newToOld);
+
+    // Insertion sort within each cell: the cells are short, and from one
+    // step to the next mostly in order already
+    const label nc = nCells();
+    for (label c = 0; c < nc; ++c)
+    {
+        for (label k = cellStart_[c] + 1; k < cellStart_[c+1]; ++k)
+        {
+            const label moving = newToOld[k];
+            label m = k;
+            while (m > cellStart_[c] && key[newToOld[m-1]] > key[moving])
+            {
+                newToOld[m] = newToOld[m-1];
+                --m;
+            }
+            newToOld[m] = moving;
+        }
     }
 }

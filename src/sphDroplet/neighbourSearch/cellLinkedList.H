@@ -43,8 +43,9 @@ class cellLinkedList
         //- Cells searched on each side
         label reach_;
 
-        //- Grid origin and cell counts
-        point origin_;
+        //- Grid cells: those of the fixed grid of cellSize from the origin,
+        //  from (ix0, iy0, iz0) on, and the counts
+        label ix0_, iy0_, iz0_;
         label nx_, ny_, nz_;
 
         //- Start of each cell's range in the sorted cloud (size nCells+1)
@@ -66,6 +67,17 @@ public:
 
         //- Bin the positions; newToOld sorts the cloud by cell
         void build(const vectorField& x, labelList& newToOld);
+
+        //- The same, and within a cell by key (unique): the order then
+        //  depends on the particles, not on the cloud's order, so that the
+        //  processors of a parallel run sum each particle's neighbours in
+        //  the serial run's order
+        void build
+        (
+            const vectorField& x,
+            const labelUList& key,
+            labelList& newToOld
+        );
 
         //- Number of cells
         label nCells() const

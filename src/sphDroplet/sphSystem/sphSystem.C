@@ -70,6 +70,17 @@ Foam::sphSystem::sphSystem
             << exit(FatalIOError);
     }
 
+    if (Pstream::parRun() && surfaceTension_->serialOnly())
+    {
+        const dictionary& stDict = sphDict.subDict("surfaceTension");
+        FatalIOErrorInFunction(stDict)
+            << "Entry 'model' in " << stDict.name() << ": "
+            << stDict.get<word>("model") << " runs in serial only (its"
+            << " surface energy and pressure are not yet split between"
+            << " processors); run without -parallel, or use csf" << nl
+            << exit(FatalIOError);
+    }
+
     if
     (
         treatment_ == densityTreatment::numberDensity
@@ -119,7 +130,7 @@ void Foam::sphSystem::reportPressureOffset()
 void Foam::sphSystem::updateNeighbours()
 {
     labelList newToOld;
-    neighbours_.build(cloud_.x, newToOld);
+    neighbours_.build(cloud_.x, cloud_.origId, newToOld);
     cloud_.reorder(newToOld);
 }
 
@@ -184,9 +195,16 @@ Foam::tmp<Foam::scalarField> Foam::sphSystem::pressure() const
 
 Foam::scalar Foam::sphSystem::haloWidth() const
 {
+    // The rates: the rate loop after the surface tension's own passes, or
+    // those passes alone where the model adds its force after the loop
+    const label nRates = max
+    (
+        1 + surfaceTension_->nTermLoops(),
+        surfaceTension_->nLoops()
+    );
     const label nChained =
         (shifting_.active() ? shifting_.nLoops() : 0)
-      + 1 + surfaceTension_->nLoops()
+      + nRates
       + reinit_->nLoops();
     return nChained*kernel_->rSupport();
 }

@@ -138,6 +138,11 @@ public:
     }
 
 
+    virtual bool serialOnly() const
+    {
+        return true;
+    }
+
     virtual label nLoops() const
     {
         return 3;

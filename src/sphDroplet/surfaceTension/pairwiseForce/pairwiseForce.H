@@ -131,6 +131,11 @@ public:
         return -bulkVirial_;
     }
 
+    virtual bool serialOnly() const
+    {
+        return true;
+    }
+
     virtual label nLoops() const
     {
         return 1;

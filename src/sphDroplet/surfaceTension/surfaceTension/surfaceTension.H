@@ -140,6 +140,13 @@ public:
         return 0;
     }
 
+    //- Its surface energy or pressure is a sum over pairs that the
+    //  processors of a parallel run do not yet split: serial runs only
+    virtual bool serialOnly() const
+    {
+        return false;
+    }
+
     //- Add the surface-tension acceleration to dUdt, for the cloud sorted
     //  by the neighbour list, with densities rho
     virtual void addAcceleration
