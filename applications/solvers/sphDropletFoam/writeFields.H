@@ -32,6 +32,7 @@ cloudIO.write
     sph.stepIndex(),
     runTime.deltaTValue()
 );
+decomposition.report(sph.cloud());
 {
     // The master writes the cloud of all processors
     const sphParticles all(decomposition.gather(sph.cloud(), p));

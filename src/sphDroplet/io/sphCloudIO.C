@@ -257,31 +257,66 @@ void Foam::sphCloudIO::read
 {
     const fileName local(cloudDir());
 
-    // The positions through OpenFOAM's own particle reader: the legacy
-    // positions (this writer's, reconstructPar's) or else the barycentric
-    // coordinates, which decomposePar writes under a cloudProperties that
-    // still says positions (so the geometry is taken from the files)
-    passiveParticleCloud particles
+    // This writer's positions, at full precision, are read as written (a
+    // restart continues exactly); any other cloud (decomposePar's
+    // barycentric coordinates, reconstructPar's positions) through
+    // OpenFOAM's particle reader
+    const fileName file(runTime_.timePath()/local/"positions");
+    IOobject io
     (
-        mesh, cloudName_, IDLList<passiveParticle>()
+        "positions",
+        runTime_.timeName(),
+        local,
+        runTime_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
     );
+    autoPtr<IFstream> isPtr;
+    if (isFile(file))
     {
-        const bool legacy =
-            isFile(runTime_.timePath()/local/"positions");
-        IOPosition<passiveParticleCloud> io
+        isPtr.reset(new IFstream(file));
+        if (!isPtr().good())
+        {
+            FatalErrorInFunction
+                << "Cannot read the cloud positions " << file << nl
+                << exit(FatalError);
+        }
+        io.readHeader(isPtr());
+    }
+    label n = 0;
+    if (isPtr && io.headerClassName() == "Cloud<sphParticle>")
+    {
+        Istream& is = isPtr();
+        is >> n;
+        cloud.setSize(n);
+        is.readBegin("positions");
+        for (label i = 0; i < n; ++i)
+        {
+            label celli;
+            is >> cloud.x[i] >> celli;
+        }
+        is.readEnd("positions");
+        is.check(FUNCTION_NAME);
+    }
+    else
+    {
+        passiveParticleCloud particles
+        (
+            mesh, cloudName_, IDLList<passiveParticle>()
+        );
+        IOPosition<passiveParticleCloud> ioP
         (
             particles,
-            legacy
+            isPtr
           ? cloud::geometryType::POSITIONS
           : cloud::geometryType::COORDINATES
         );
-        Istream& is = io.readStream(word::null, true);
-        io.readData(is, particles);
-        io.close();
-    }
-    const label n = particles.size();
-    cloud.setSize(n);
-    {
+        Istream& is = ioP.readStream(word::null, true);
+        ioP.readData(is, particles);
+        ioP.close();
+        n = particles.size();
+        cloud.setSize(n);
         label i = 0;
         for (const passiveParticle& p : particles)
         {

@@ -8,7 +8,7 @@ namespace Foam
 
 bool Foam::sphCloudObject::gather() const
 {
-    if (Pstream::parRun() && gatheredStep_ != system_.stepIndex())
+    if (gatheredStep_ != system_.stepIndex())
     {
         gathered_ = decomposition_.gather(system_.cloud(), system_.pressure());
         gatheredStep_ = system_.stepIndex();
@@ -19,17 +19,13 @@ bool Foam::sphCloudObject::gather() const
 
 const Foam::sphParticles& Foam::sphCloudObject::cloud() const
 {
-    return Pstream::parRun() ? gathered_ : system_.cloud();
+    return gathered_;
 }
 
 
 Foam::tmp<Foam::scalarField> Foam::sphCloudObject::pressure() const
 {
-    if (Pstream::parRun())
-    {
-        return tmp<scalarField>(new scalarField(gathered_.p));
-    }
-    return system_.pressure();
+    return tmp<scalarField>(new scalarField(gathered_.p));
 }
 
 

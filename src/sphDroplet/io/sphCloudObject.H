@@ -11,10 +11,12 @@ Description
     collision parameters and the cluster analysis of the current step
     (computed once per step for all function objects). It writes nothing.
 
-    In a parallel run the function objects analyse the cloud of all
-    processors, gathered on the master: every processor calls gather()
-    (once a step, collectively), and only the master, for which it returns
-    true, goes on with cloud(), pressure() and clusters().
+    The function objects analyse the cloud of all processors, gathered on
+    the master in the order of creation (sphDecomposition::gather), so
+    that a parallel run's analysis is the serial run's: every processor
+    calls gather() (once a step, collectively), and only the master, for
+    which it returns true, goes on with cloud(), pressure() and
+    clusters().
 
 \*---------------------------------------------------------------------------*/
 
@@ -40,7 +42,7 @@ class sphCloudObject
     const sphDecomposition& decomposition_;
     const collisionParameters params_;
 
-    //- The gathered cloud of a parallel run (with its pressure in p)
+    //- The gathered cloud (with its pressure in p)
     mutable sphParticles gathered_;
     mutable label gatheredStep_;
 

@@ -112,13 +112,11 @@ void Foam::sphDecomposition::distribute(sphParticles& cloud) const
     }
     cloud.keep(mine);
     cloud.procId = Pstream::myProcNo();
-    Info<< "Decomposition: " << nPerProcessor(cloud)
-        << " particles per processor";
     if (nOrphans)
     {
-        Info<< ", " << nOrphans << " in no processor's cells";
+        Info<< nOrphans << " particles in no processor's cells" << endl;
     }
-    Info<< nl << endl;
+    report(cloud);
 }
 
 
@@ -219,32 +217,36 @@ Foam::sphParticles Foam::sphDecomposition::gather
     const sphParticles& cloud
 ) const
 {
-    if (!Pstream::parRun())
-    {
-        return cloud;
-    }
-    PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
-    if (!Pstream::master())
-    {
-        UOPstream os(Pstream::masterNo(), bufs);
-        cloud.write(os);
-    }
-    bufs.finishedSends();
     sphParticles all;
     if (Pstream::master())
     {
         all = cloud;
-        for (label q = 1; q < Pstream::nProcs(); ++q)
-        {
-            UIPstream is(q, bufs);
-            sphParticles part;
-            part.read(is);
-            all.append(part);
-        }
-        labelList order;
-        sortedOrder(all.origId, order);
-        all.reorder(order);
     }
+    if (Pstream::parRun())
+    {
+        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+        if (!Pstream::master())
+        {
+            UOPstream os(Pstream::masterNo(), bufs);
+            cloud.write(os);
+        }
+        bufs.finishedSends();
+        if (Pstream::master())
+        {
+            for (label q = 1; q < Pstream::nProcs(); ++q)
+            {
+                UIPstream is(q, bufs);
+                sphParticles part;
+                part.read(is);
+                all.append(part);
+            }
+        }
+    }
+    // In the order of creation, the same for any decomposition (and from
+    // one write to the next)
+    labelList order;
+    sortedOrder(all.origId, order);
+    all.reorder(order);
     return all;
 }
 
@@ -277,4 +279,21 @@ Foam::labelList Foam::sphDecomposition::nPerProcessor
     Pstream::gatherList(n);
     Pstream::scatterList(n);
     return n;
+}
+
+
+void Foam::sphDecomposition::report(const sphParticles& cloud) const
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    const labelList n(nPerProcessor(cloud));
+    Info<< "Particles per processor:";
+    for (const label ni : n)
+    {
+        Info<< ' ' << ni;
+    }
+    Info<< " (largest/mean "
+        << scalar(max(n))*n.size()/max(sum(n), label(1)) << ")" << nl << endl;
 }

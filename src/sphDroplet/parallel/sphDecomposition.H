@@ -75,7 +75,7 @@ public:
     void exchange(sphParticles& cloud, const scalar haloWidth) const;
 
     //- The particles of all processors on the master, ordered by origId
-    //  (empty elsewhere); the cloud itself in a serial run
+    //  (empty elsewhere); in a serial run the cloud so ordered
     sphParticles gather(const sphParticles& cloud) const;
 
     //- The same, with p (a field of the cloud) carried in the cloud's p
@@ -87,6 +87,9 @@ public:
 
     //- Particles owned by each processor (on every processor)
     labelList nPerProcessor(const sphParticles& cloud) const;
+
+    //- Log the particles per processor and the largest over the mean
+    void report(const sphParticles& cloud) const;
 };
 
 } // End namespace Foam
