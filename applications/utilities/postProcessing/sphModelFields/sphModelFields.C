@@ -358,7 +358,7 @@ int main(int argc, char *argv[])
         sphSystem sph(sphProperties, sphParticles(), dx, mesh.bounds());
         label step = 0;
         scalar deltaT = 0, time = 0;
-        cloudIO.read(sph.cloud(), step, deltaT, time);
+        cloudIO.read(mesh, sph.cloud(), step, deltaT, time);
         // The neighbour list sorts the cloud: origId keeps the order written
         sphParticles& cloud = sph.cloud();
         forAll(cloud.origId, i)
