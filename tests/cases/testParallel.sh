@@ -40,10 +40,25 @@ runParallel()
 serial=$(newCase parallelSerial) || exit 1
 runSolver "$serial"
 
-for spec in "2 simple" "3 random"
+# The collision with the validation cases' models (csf with its passes,
+# particle shifting), whose halo is the widest
+models=$(newCase parallelModelsSerial) || exit 1
+foamDictionary "$models/constant/sphProperties" -entry surfaceTension \
+    -set "{ model csf; sigma 0.0728; depthCorrection true; }" > /dev/null
+foamDictionary "$models/constant/sphProperties" -entry particleShifting \
+    -set "{ coefficient 0.02; }" > /dev/null
+runSolver "$models"
+
+plain=$serial
+for spec in "2 simple" "3 random" "2 simple models"
 do
-    read -r n method <<< "$spec"
-    par=$(newCase "parallel$n$method") || exit 1
+    read -r n method variant <<< "$spec"
+    par=$(newCase "parallel$n$method$variant") || exit 1
+    if [ -n "$variant" ]
+    then
+        cp "$models/constant/sphProperties" "$par/constant/"
+        serial=$models
+    fi
     decomposition "$par" "$n" "$method"
     runParallel "$par" "$n"
     grep -q "^Particles per processor:\( [0-9]*\)\{$n\} (largest/mean" "$par/log.sphDropletFoam" \
@@ -57,8 +72,9 @@ do
         || fail "energy history of the $method run differs"
     [ -f "$par/VTK/sphCloud_4e-07.vtp" ] && [ ! -d "$par/processor0/VTK" ] \
         || fail "the master does not write the VTK of all processors"
-    pass "$method decomposition on $n processors equals the serial run"
+    pass "$method decomposition on $n processors equals the serial run${variant:+ (csf, shifting)}"
 done
+serial=$plain
 
 # Restart in parallel from the decomposed time 2e-07
 restart=$(newCase parallelRestart) || exit 1
