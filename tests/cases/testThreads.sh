@@ -29,25 +29,25 @@ setUp()
     esac > /dev/null || fail "$2: set up $dir"
 }
 
+# runThreads <variant> <n>: the variant's case run on n threads
+runThreads()
+{
+    local dir
+    dir=$(newCase "threads$2_$1") || exit 1
+    setUp "$dir" "$1"
+    (cd "$dir" && sphDropletFoam -threads "$2" > log.sphDropletFoam 2>&1) \
+        || fail "$1: run on $2 threads"
+    grep -q "Threads: $2" "$dir/log.sphDropletFoam" \
+        || fail "thread count not logged"
+    echo "$dir"
+}
+
 for variant in default validationModels
 do
     endTime=4e-07
     [ "$variant" = default ] || endTime=4e-08
-
-    serial=$(newCase "threads1_$variant") || exit 1
-    setUp "$serial" "$variant"
-    (cd "$serial" && sphDropletFoam -threads 1 > log.sphDropletFoam 2>&1) \
-        || fail "$variant: serial run"
-    grep -q "Threads: 1" "$serial/log.sphDropletFoam" \
-        || fail "thread count not logged"
-
-    threaded=$(newCase "threads2_$variant") || exit 1
-    setUp "$threaded" "$variant"
-    (cd "$threaded" && sphDropletFoam -threads 2 > log.sphDropletFoam 2>&1) \
-        || fail "$variant: threaded run"
-    grep -q "Threads: 2" "$threaded/log.sphDropletFoam" \
-        || fail "thread count not logged"
-
+    serial=$(runThreads "$variant" 1) || exit 1
+    threaded=$(runThreads "$variant" 2) || exit 1
     sameCloud "$serial/$endTime" "$threaded/$endTime" \
         || fail "$variant: the threaded run differs from the serial one"
     pass "$variant: 2 threads equal 1 thread"
