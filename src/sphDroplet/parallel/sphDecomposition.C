@@ -212,15 +212,15 @@ void Foam::sphDecomposition::exchange
 }
 
 
-Foam::sphParticles Foam::sphDecomposition::gather
+Foam::sphParticles Foam::sphDecomposition::gatherLocal
 (
-    const sphParticles& cloud
+    sphParticles&& local
 ) const
 {
     sphParticles all;
     if (Pstream::master())
     {
-        all = cloud;
+        all = std::move(local);
     }
     if (Pstream::parRun())
     {
@@ -228,7 +228,7 @@ Foam::sphParticles Foam::sphDecomposition::gather
         if (!Pstream::master())
         {
             UOPstream os(Pstream::masterNo(), bufs);
-            cloud.write(os);
+            local.write(os);
         }
         bufs.finishedSends();
         if (Pstream::master())
@@ -253,13 +253,22 @@ Foam::sphParticles Foam::sphDecomposition::gather
 
 Foam::sphParticles Foam::sphDecomposition::gather
 (
+    const sphParticles& cloud
+) const
+{
+    return gatherLocal(sphParticles(cloud));
+}
+
+
+Foam::sphParticles Foam::sphDecomposition::gather
+(
     const sphParticles& cloud,
     const scalarField& p
 ) const
 {
-    sphParticles withP(cloud);
-    withP.p = p;
-    return gather(withP);
+    sphParticles local(cloud);
+    local.p = p;
+    return gatherLocal(std::move(local));
 }
 
 

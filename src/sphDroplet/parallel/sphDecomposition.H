@@ -54,6 +54,9 @@ class sphDecomposition
     //- Does this processor own a particle at p?
     bool owns(const point& p) const;
 
+    //- gather() of this processor's copy of its particles
+    sphParticles gatherLocal(sphParticles&& local) const;
+
     //- Send the particles idx[q] to processor q, receive theirs
     static List<sphParticles> sendReceive
     (
