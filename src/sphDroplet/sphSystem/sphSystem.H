@@ -157,25 +157,6 @@ private:
             const scalarField& ePred
         );
 
-        //- The pair loop of the rates with the surface-tension model's
-        //  term (csfTerm or noPairTerm), for the options
-        template<class Term>
-        void rateLoop
-        (
-            const vectorField& Upred,
-            const scalarField& rhoPred,
-            const Term& term
-        );
-
-        //- The pair loop of the rates, for the given options
-        template<bool Continuity, bool Viscous, bool XSPH, class Term>
-        void forceLoop
-        (
-            const vectorField& Upred,
-            const scalarField& rhoPred,
-            const Term& term
-        );
-
         //- Rates of the current state (the number-density form also
         //  updates rho)
         void computeCurrentRates();

@@ -147,21 +147,9 @@ Foam::scalar Foam::sphSystem::stableDeltaT(const scalar maxCo) const
         dt = min(dt, 0.25*sqrt(h/sqrt(aMax2)));
     }
 
-    // Capillary and viscous limits
+    // The models' own limits (capillary waves, viscous diffusion)
     const scalar rho0 = eos_->rho0();
-    const scalar sigma = surfaceTension_->sigma();
-    if (sigma > 0)
-    {
-        dt = min
-        (
-            dt,
-            0.25*sqrt(rho0*pow3(h)/(2*constant::mathematical::pi*sigma))
-        );
-    }
-    const scalar mu = viscosity_->mu();
-    if (mu > 0)
-    {
-        dt = min(dt, 0.125*sqr(h)*rho0/mu);
-    }
+    dt = min(dt, surfaceTension_->maxDeltaT(rho0, h));
+    dt = min(dt, viscosity_->maxDeltaT(rho0, h));
     return dt;
 }

@@ -19,6 +19,12 @@ Description
                       reference of the tutorial's cost
       staticDrop      the staticDrop validation case's sphProperties (csf
                       with depthCorrection, particle shifting, Morris, Tait)
+      staticDropPairwise  the same with the pairwiseForce surface force
+                      (the inviscidDrop case's force; that case itself has
+                      no dissipation and runs away on the random velocity
+                      field of the cubes), c0 200 m/s, so that its pressure
+                      offset (3.3 sigma/dx) is 0.004 rho0 c0^2 at the
+                      benchmark's spacing
     The tutorials' dictionaries are read from $SPH_PROJECT_DIR/tutorials,
     so the figures follow the files.
 
@@ -107,9 +113,18 @@ dictionary configuration(const std::string& name)
         }
         return dict;
     }
-    if (name == "staticDrop")
+    if (name == "staticDrop" || name == "staticDropPairwise")
     {
-        return tutorialDict("validation"/fileName(name));
+        dictionary dict(tutorialDict("validation/staticDrop"));
+        if (name == "staticDropPairwise")
+        {
+            dictionary pairwise;
+            pairwise.add("model", word("pairwiseForce"));
+            pairwise.add("sigma", 0.0728);
+            dict.set("surfaceTension", pairwise);
+            dict.subDict("equationOfState").set("c0", 200.0);
+        }
+        return dict;
     }
     FatalErrorInFunction
         << "Unknown configuration " << name << exit(FatalError);
@@ -267,6 +282,7 @@ SPH_BENCHMARKS(paper);
 SPH_BENCHMARKS(tutorial);
 SPH_BENCHMARKS(tutorialNoSurfaceForce);
 SPH_BENCHMARKS(staticDrop);
+SPH_BENCHMARKS(staticDropPairwise);
 
 
 int main(int argc, char** argv)

@@ -28,7 +28,7 @@ Foam::surfaceTensions::csf::csf(const dictionary& dict)
 }
 
 
-const Foam::csfTerm* Foam::surfaceTensions::csf::pairTerm
+const Foam::sphPairTerm* Foam::surfaceTensions::csf::pairTerm
 (
     const sphParticles& cloud,
     const scalarField& rho,
@@ -60,8 +60,6 @@ void Foam::surfaceTensions::csf::addAcceleration
 ) const
 {
     // The colour pass, then the curvature pass on its own
-    pairTerm(cloud, rho, neighbours, kernel)->addAcceleration
-    (
-        cloud, rho, neighbours, dUdt
-    );
+    pairTerm(cloud, rho, neighbours, kernel);
+    term_.addAcceleration(cloud, rho, neighbours, dUdt);
 }

@@ -89,7 +89,7 @@ public:
     }
 
     //- The colour pass; the curvature pass is the term's
-    virtual const csfTerm* pairTerm
+    virtual const sphPairTerm* pairTerm
     (
         const sphParticles& cloud,
         const scalarField& rho,

@@ -18,9 +18,7 @@ Description
     depthCorrection). The sums are those of the separate pass in the same
     order, so the result is the same bit for bit.
 
-    A term of a gather provides: begin(i) (its accumulator for particle i),
-    add(acc, j, W, F, r_ij) and end(i, acc, rho_i, dUdt_i). noPairTerm is
-    the empty one.
+    A term of the fused rate loop (Foam::sphPairTerm).
 
 SourceFiles
     csfTerm.C
@@ -33,37 +31,15 @@ SourceFiles
 #include "sphParticles.H"
 #include "cellLinkedList.H"
 #include "sphKernel.H"
+#include "sphPairTerm.H"
 #include <vector>
 
 namespace Foam
 {
 
-//- The term that adds nothing
-struct noPairTerm
-{
-    struct accumulator {};
-
-    accumulator begin(const label) const
-    {
-        return accumulator();
-    }
-
-    inline void add
-    (
-        accumulator&,
-        const label,
-        const scalar,
-        const scalar,
-        const vector&
-    ) const
-    {}
-
-    void end(const label, const accumulator&, const scalar, vector&) const
-    {}
-};
-
-
 class csfTerm
+:
+    public sphPairTermOf<csfTerm>
 {
     //- What the term needs of particle j: its unit normal and volume (0
     //  without a valid normal)

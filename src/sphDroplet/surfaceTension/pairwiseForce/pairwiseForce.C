@@ -44,7 +44,8 @@ Foam::surfaceTensions::pairwiseForce::pairwiseForce(const dictionary& dict)
     range_(0),
     strength_(0),
     bulkEnergy_(0),
-    bulkVirial_(0)
+    bulkVirial_(0),
+    term_()
 {
     sphTools::checkKeywords(dict, {"model", "sigma", "rangeByH"});
     sigma_ = readSigma(dict);
@@ -183,6 +184,22 @@ struct pairForceGather
 };
 
 } // End anonymous namespace
+
+
+const Foam::sphPairTerm* Foam::surfaceTensions::pairwiseForce::pairTerm
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const cellLinkedList&,
+    const sphKernel& kernel
+) const
+{
+    prepare(cloud, rho, kernel);
+    term_.R = range_;
+    term_.s = strength_;
+    term_.mass = cloud.mass.cdata();
+    return &term_;
+}
 
 
 void Foam::surfaceTensions::pairwiseForce::addAcceleration

@@ -65,6 +65,7 @@ SourceFiles
 #define surfaceTensions_pairwiseForce_H
 
 #include "surfaceTension.H"
+#include "sphPairTerm.H"
 
 namespace Foam
 {
@@ -75,6 +76,57 @@ class pairwiseForce
 :
     public surfaceTension
 {
+public:
+
+    //- The force as a term of the rate loop: s F1(r)/r x_ij over the pairs
+    //  within the range, summed for particle i and added as force/m_i
+    struct term
+    :
+        public sphPairTermOf<term>
+    {
+        scalar R, s;
+        const scalar* mass;
+
+        struct accumulator
+        {
+            scalar ax, ay, az;
+        };
+
+        accumulator begin(const label) const
+        {
+            return accumulator{0, 0, 0};
+        }
+
+        inline void add
+        (
+            accumulator& a,
+            const label,
+            const scalar,
+            const scalar,
+            const vector& rij
+        ) const
+        {
+            const scalar r = std::sqrt(magSqr(rij));
+            const scalar f = s*force1(r, R)/max(r, VSMALL);
+            a.ax += f*rij.x();
+            a.ay += f*rij.y();
+            a.az += f*rij.z();
+        }
+
+        void end
+        (
+            const label i,
+            const accumulator& a,
+            const scalar,
+            vector& dUdt
+        ) const
+        {
+            dUdt += vector(a.ax, a.ay, a.az)/mass[i];
+        }
+    };
+
+private:
+
     //- Range over the smoothing length
     scalar rangeByH_;
 
@@ -83,6 +135,7 @@ class pairwiseForce
     mutable scalar strength_;
     mutable scalar bulkEnergy_;
     mutable scalar bulkVirial_;
+    mutable term term_;
 
     //- Calibrate for spacing dx
     virtual void calibrate(const scalar dx, const sphKernel& kernel) const;
@@ -140,6 +193,15 @@ public:
     {
         return 1;
     }
+
+    //- The term of the rate loop (its range is within the kernel support)
+    virtual const sphPairTerm* pairTerm
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel
+    ) const;
 
     virtual void addAcceleration
     (

@@ -31,11 +31,12 @@ Description
 #include "sphParticles.H"
 #include "cellLinkedList.H"
 #include "sphKernel.H"
+#include "mathematicalConstants.H"
 
 namespace Foam
 {
 
-class csfTerm;
+class sphPairTerm;
 
 class surfaceTension
 {
@@ -110,6 +111,15 @@ public:
         const sphKernel& kernel
     ) const;
 
+    //- The model's limit of the time step for density rho0 and smoothing
+    //  length h: the capillary wave limit 0.25 sqrt(rho0 h^3/(2 pi sigma))
+    virtual scalar maxDeltaT(const scalar rho0, const scalar h) const
+    {
+        return sigma_ > 0
+            ? 0.25*std::sqrt(rho0*pow3(h)/(2*constant::mathematical::pi*sigma_))
+            : GREAT;
+    }
+
     //- Constant added to the equation of state's pressure [Pa]
     virtual scalar pressureOffset() const
     {
@@ -119,11 +129,11 @@ public:
     //- Neighbour loops of addAcceleration (for pair counts)
     virtual label nLoops() const = 0;
 
-    //- The model's term of the rate loop (see csfTerm.H), prepared for the
+    //- The model's term of the rate loop (Foam::sphPairTerm), prepared for the
     //  cloud sorted by the neighbour list with densities rho, so that the
     //  loop sums it with its own kernel evaluations; nullptr for a model
     //  that adds its acceleration after the loop (addAcceleration)
-    virtual const csfTerm* pairTerm
+    virtual const sphPairTerm* pairTerm
     (
         const sphParticles& cloud,
         const scalarField& rho,

@@ -109,6 +109,13 @@ public:
         return mu_;
     }
 
+    //- The model's limit of the time step for density rho0 and smoothing
+    //  length h: the explicit diffusion limit 0.125 h^2/nu
+    scalar maxDeltaT(const scalar rho0, const scalar h) const
+    {
+        return mu_ > 0 ? 0.125*sqr(h)*rho0/mu_ : GREAT;
+    }
+
     //- Laminar viscosity of the Morris pair term [Pa s] (0 without)
     virtual scalar morrisMu() const
     {

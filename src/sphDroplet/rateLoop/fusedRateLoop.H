@@ -1,0 +1,90 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Class
+    Foam::fusedRateLoop
+
+Description
+    The rate evaluation of the cloud as one gather over the pairs: the
+    pressure gradient (continuity form, eq. 11, or number-density form,
+    eq. 16), Monaghan's artificial viscosity, the Morris and
+    Monaghan-Cleary-Gingold laminar viscosities with their heat, the
+    continuity equation, XSPH, and a model's pair term (Foam::sphPairTerm),
+    all from one kernel evaluation per pair, summed in registers for
+    particle i. The options are template parameters, so the inner loop has
+    no branch on them. It writes dUdt, drhodt, dedt, dxXSPH and (continuity)
+    the number density n of the cloud.
+
+SourceFiles
+    fusedRateLoopI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fusedRateLoop_H
+#define fusedRateLoop_H
+
+#include "sphParticles.H"
+#include "sphKernel.H"
+#include "cellLinkedList.H"
+
+namespace Foam
+{
+
+class fusedRateLoop
+{
+public:
+
+    //- The coefficients of the built-in terms
+    struct coefficients
+    {
+        bool continuity;
+        scalar alpha, beta;     // artificial viscosity
+        scalar twoMuMorris;     // 2 mu of Morris' form
+        scalar xiMu;            // 2(d + 2) mu of Monaghan-Cleary-Gingold
+        scalar xsphEpsilon;
+    };
+
+private:
+
+    struct pairData;
+
+    sphParticles& cloud_;
+    const vectorField& U_;
+    const scalarField& rho_;
+    const cellLinkedList& neighbours_;
+    const sphKernel& kernel_;
+    coefficients coeffs_;
+
+    template<bool Continuity, bool Viscous, bool XSPH, class Term>
+    label loop(const Term& term) const;
+
+public:
+
+    //- The loop over the cloud, sorted by the neighbour list, with the
+    //  predicted velocity U and density rho; p and c of the cloud are set
+    fusedRateLoop
+    (
+        sphParticles& cloud,
+        const vectorField& U,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel,
+        const coefficients& coeffs
+    )
+    :
+        cloud_(cloud),
+        U_(U),
+        rho_(rho),
+        neighbours_(neighbours),
+        kernel_(kernel),
+        coeffs_(coeffs)
+    {}
+
+    //- Evaluate the rates with the term; the number of pairs visited
+    template<class Term>
+    label run(const Term& term) const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,89 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Class
+    Foam::sphPairTerm
+
+Description
+    A model's term of the fused rate loop (Foam::fusedRateLoop). The loop
+    evaluates the kernel once per pair and hands every term of the stage
+    the kernel value W, its gradient factor F (grad_i W_ij = F x_ij) and
+    x_ij; a term provides
+
+        accumulator begin(i)                      its sums for particle i
+        void add(acc, j, W, F, x_ij)              one neighbour j
+        void end(i, acc, rho_i, dUdt_i)           what it adds to dUdt_i
+
+    and derives from sphPairTermOf<itself>. The loop is a template compiled
+    for each term type in the term's own translation unit (double dispatch
+    through runIn), so a new term is one folder with its model, registered
+    by name, and the loop and sphSystem are not edited.
+
+SourceFiles
+    fusedRateLoopI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphPairTerm_H
+#define sphPairTerm_H
+
+#include "fusedRateLoop.H"
+
+namespace Foam
+{
+
+class sphPairTerm
+{
+public:
+
+    virtual ~sphPairTerm() = default;
+
+    //- Run the loop with this term; the pairs the loop visited
+    virtual label runIn(const fusedRateLoop& loop) const = 0;
+};
+
+
+//- The base of a term of type Derived: runIn compiles the loop for it
+template<class Derived>
+class sphPairTermOf
+:
+    public sphPairTerm
+{
+public:
+
+    virtual label runIn(const fusedRateLoop& loop) const
+    {
+        return loop.run(static_cast<const Derived&>(*this));
+    }
+};
+
+
+//- The term that adds nothing
+struct noPairTerm
+{
+    struct accumulator {};
+
+    accumulator begin(const label) const
+    {
+        return accumulator();
+    }
+
+    inline void add
+    (
+        accumulator&,
+        const label,
+        const scalar,
+        const scalar,
+        const vector&
+    ) const
+    {}
+
+    void end(const label, const accumulator&, const scalar, vector&) const
+    {}
+};
+
+} // End namespace Foam
+
+#include "fusedRateLoopI.H"
+
+#endif
