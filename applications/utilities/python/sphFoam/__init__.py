@@ -8,6 +8,8 @@ Modules:
     collision  a collision case of collisionCase: its parameters, and the
                drop counts and extents of both methods
     laplace    the Laplace pressure of a static drop run
+    render     ParaView pictures (pvbatch): view, label, time series,
+               colouring, the SPH particles and the PNG of a view
 
 etc/bashrc puts the folder above this package on PYTHONPATH, so scripts
 simply `import sphFoam` (Debian's python3 with numpy).
