@@ -36,21 +36,21 @@ class Collision:
         self.vofDomain = foamDict.vector(path, "vofDomain")
 
 
-def classify_history(nMajor, nSat, B, reflexiveMaxB=0.3):
-    """Regime from the history of major-drop counts: merged = one major drop
-    at some time; then separation if >= 2 major drops at the end"""
-    nMajor = np.asarray(nMajor)
+def classify_history(rows, B, reflexiveMaxB=0.3):
+    """Regime from the major-drop counts of vofHistory's rows: merged = one
+    major drop at some time; then separation if >= 2 at the end"""
+    nMajor = np.array([r["nMajor"] for r in rows])
     if len(nMajor) == 0:
         return "none"
-    final = nMajor[-1]
+    final, nSat = nMajor[-1], rows[-1]["nSatellites"]
     if not np.any(nMajor == 1):
         return "none" if final >= 2 else "coalescence"
     if final >= 2:
         return ("reflexiveSeparation" if B < reflexiveMaxB
                 else "stretchingSeparation")
-    if nSat[-1] > 0:
+    if nSat > 0:
         return "coalescence (with %d satellite%s)" % (
-            nSat[-1], "s" if nSat[-1] > 1 else "")
+            nSat, "s" if nSat > 1 else "")
     return "coalescence"
 
 
