@@ -23,12 +23,6 @@ def entry(path, name, default=None):
     return r.stdout.strip()
 
 
-def found(path, name):
-    return subprocess.run(
-        ["foamDictionary", "-entry", name, str(path)],
-        capture_output=True).returncode == 0
-
-
 def scalar(path, name, default=None):
     text = entry(path, name, None if default is None else str(default))
     try:
