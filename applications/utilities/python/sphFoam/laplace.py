@@ -3,6 +3,7 @@ centre pressure of laplacePressure.dat averaged over the second half of the
 run against 2 sigma/R, with its scatter (half the range of the means of
 the window's four quarters, relative to 2 sigma/R) and the largest speed
 at the end. Used by checkLaplace and checkConvergence."""
+import glob
 import os
 
 import numpy as np
@@ -39,3 +40,20 @@ def row(r):
     model, sigma, Rm, dx, dp, theory, err, umax, scatter = r
     return "%14s %8.4g %8.4g %6.1f %12.2f %12.2f %+7.2f%% %7.2f%% %14.3e" % (
         model, sigma, Rm*1e3, Rm/dx, dp, theory, 100*err, 100*scatter, umax)
+
+
+def survey(argv, key=None):
+    """The command line of checkLaplace and checkConvergence, <folder of
+    runs> [--tolerance 0.03]: prints the measurements of the folder's runs
+    (by name, or sorted by key) as a table; returns them, the folder and
+    the tolerance"""
+    folder = [a for a in argv[1:] if not a.startswith("--")][0]
+    tol = (float(argv[argv.index("--tolerance") + 1])
+           if "--tolerance" in argv else 0.03)
+    runs = [measure(r) for r in sorted(glob.glob(os.path.join(folder, "*")))]
+    if key:
+        runs.sort(key=key)
+    if runs:
+        print(HEADER)
+        print("\n".join(row(r) for r in runs))
+    return runs, folder, tol
