@@ -6,16 +6,17 @@ A time folder may be a pattern such as case/processor*/4e-07: the clouds of
 the processors' folders together (at the solver's full precision, which
 reconstructPar's writePrecision would round)."""
 import glob
+import os
 import sys
 
 import numpy as np
 
-from sphFoam.fields import readList
+from sphFoam.fields import cloudField
 
 
 a, b, tol = sys.argv[1], sys.argv[2], float(sys.argv[3])
 def field(d, name):
-    parts = [readList("%s/lagrangian/sphCloud/%s" % (p, name))
+    parts = [cloudField(os.path.dirname(p), name, os.path.basename(p))
              for p in sorted(glob.glob(d))]
     if not parts:
         sys.exit("compareClouds: no time folder %s" % d)
@@ -34,8 +35,6 @@ for name in ["positions", "U", "rho", "e", "mass", "dropId", "origId"]:
         print("%s: shapes %s and %s differ" % (name, fa.shape, fb.shape))
         ok = False
         continue
-    if name == "positions":
-        fa, fb = fa[:, :3], fb[:, :3]
     fa, fb = fa[oa], fb[ob]
     scale = max(np.abs(fa).max(), 1e-300)
     diff = np.abs(fa - fb).max()/scale
