@@ -7,7 +7,9 @@
 #    keep every particle on its own side of the contact plane (mixing index
 #    exactly 0), so they form one attached body (flocculation);
 #  - the Laplace pressure at the centre is positive and gives sigma and We;
-#  - the histories are written and the doublet is twice as long as wide.
+#  - the histories are written and the doublet is twice as long as wide;
+#  - carried out of the mesh after they attach, the drops keep the regime
+#    of the last time with 95% of the mass in the mesh (regimeTime).
 . "$(dirname "$0")/common.sh"
 
 tutorial="$testsDir/../tutorials/sphDropletFoam/headOnCoalescence"
@@ -68,4 +70,24 @@ s = np.loadtxt(sys.argv[2] + "/dropShape/0/shape.dat")
 print("  final semi-axes a = %.3g m, c = %.3g m" % (s[-1, 1], s[-1, 3]))
 assert s[-1, 1] > 1.6*s[-1, 3] and abs(s[-1, 7] - 1) < 1e-12
 PYEOF
-pass "collision analysis: summary, symmetry, Laplace pressure and histories"
+
+# The same drops carried at +5 m/s: the attached body leaves the mesh after
+# it forms, and the summary keeps the regime of the last time with 95% of
+# the mass in the mesh, says when, and that the rest left
+dir=$(newCase outcomeLeaves "$dir") || exit 1
+c="$dir/constant/dropletProperties"
+foamDictionary "$c" -entry drops/left/velocity -set "(6 0 0)" > /dev/null
+foamDictionary "$c" -entry drops/right/velocity -set "(4 0 0)" > /dev/null
+foamDictionary "$dir/system/controlDict" -entry endTime -set 1.5e-05 > /dev/null
+# The loss is expected here: the runaway guard lets all of it go
+foamDictionary "$dir/constant/sphProperties" -entry runawayGuard -set "{ maxMassLoss 1; }" > /dev/null
+runSolver "$dir" log.leaves
+value() { foamDictionary "$dir/postProcessing/collisionOutcome/0/outcome" -entry "$1" -value; }
+echo "  regime $(value regime) at $(value regimeTime) s (mass $(value massInMeshAtRegime));" \
+     "final $(value finalRegime) at $(value time) s, mass in mesh $(value massInMesh)"
+case "$(value regime)" in flocculation|coalescence) ;; *) fail "regime $(value regime)";; esac
+$PYTHON -c "import sys; t, T, m, mR = map(float, sys.argv[1:]); sys.exit(not (t < T and m < 0.95 <= mR))" \
+    "$(value regimeTime)" "$(value time)" "$(value massInMesh)" "$(value massInMeshAtRegime)" \
+    || fail "regimeTime, time, massInMesh or massInMeshAtRegime"
+grep -q "of the mass is in the mesh at t" "$dir/log.leaves" || fail "no message about the mass that left"
+pass "collision analysis: summary, symmetry, Laplace pressure, histories; the regime before the mass left the mesh"

@@ -28,7 +28,8 @@ Foam::functionObjects::collisionOutcome::collisionOutcome
         name, runTime, dict, "outcome",
         {
             "satelliteMassFraction", "minSatelliteParticles",
-            "mixingThreshold", "penetrationThreshold", "reflexiveMaxB"
+            "mixingThreshold", "penetrationThreshold", "reflexiveMaxB",
+            "minMassInMesh"
         }
     ),
     classifier_(dict),
@@ -36,14 +37,17 @@ Foam::functionObjects::collisionOutcome::collisionOutcome
     everMerged_(false),
     touchTime_(-1),
     mergeTime_(-1),
-    regime_("none"),
-    counts_(),
-    mixing0_(0),
-    mixing1_(0),
-    penetration_(0),
-    massFraction_(1),
-    lastTime_(runTime.value())
+    last_{"none", collisionRegime::counts(), 0, 0, 0, 1, runTime.value()},
+    decided_(last_),
+    minMassInMesh_(dict.getOrDefault<scalar>("minMassInMesh", 0.95))
 {
+    if (minMassInMesh_ <= 0 || minMassInMesh_ > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'minMassInMesh' in " << dict.name()
+            << " must be in (0, 1], but is " << minMassInMesh_ << nl
+            << exit(FatalIOError);
+    }
     writeColumns
     (
         "Time nClusters nDrops nSatellites nStrays mixing0 mixing1 "
@@ -66,14 +70,14 @@ bool Foam::functionObjects::collisionOutcome::execute()
     const clusterAnalysis& ca = obj.clusters();
     const List<sphCluster>& clusters = ca.clusters();
     const scalar t = time_.value();
-    lastTime_ = t;
-
-    massFraction_ = sum(c.mass)/max(sum(par.dropMass), VSMALL);
+    analysis& a = last_;
+    a.time = t;
+    a.massFraction = sum(c.mass)/max(sum(par.dropMass), VSMALL);
     if (clusters.empty())
     {
         // Every particle has left the mesh: nothing left to classify
-        regime_ = "none";
-        counts_ = collisionRegime::counts();
+        a.regime = "none";
+        a.counts = collisionRegime::counts();
         return true;
     }
 
@@ -96,9 +100,9 @@ bool Foam::functionObjects::collisionOutcome::execute()
             cross1 += (s < 0);
         }
     }
-    mixing0_ = n0 ? scalar(cross0)/n0 : 0;
-    mixing1_ = n1 ? scalar(cross1)/n1 : 0;
-    penetration_ = collisionRegime::penetration
+    a.mixing0 = n0 ? scalar(cross0)/n0 : 0;
+    a.mixing1 = n1 ? scalar(cross1)/n1 : 0;
+    a.penetration = collisionRegime::penetration
     (
         c.x, c.mass, c.dropId, 0.5*(par.dSmall + par.dLarge)
     );
@@ -116,7 +120,7 @@ bool Foam::functionObjects::collisionOutcome::execute()
     if
     (
         touching && !everMerged_
-     && classifier_.merged(min(mixing0_, mixing1_), penetration_)
+     && classifier_.merged(min(a.mixing0, a.mixing1), a.penetration)
     )
     {
         everMerged_ = true;
@@ -124,20 +128,24 @@ bool Foam::functionObjects::collisionOutcome::execute()
     }
 
     const scalar smallest = min(par.dropMass);
-    counts_ = classifier_.count(clusters, smallest);
-    regime_ = collisionRegime::names
+    a.counts = classifier_.count(clusters, smallest);
+    a.regime = collisionRegime::names
     [
         classifier_.classify
         (
             clusters,
             smallest,
-            min(mixing0_, mixing1_),
-            penetration_,
+            min(a.mixing0, a.mixing1),
+            a.penetration,
             everMerged_,
             everTouched_,
             par.impactParameter
         )
     ];
+    if (a.massFraction >= minMassInMesh_)
+    {
+        decided_ = a;
+    }
 
     // Centre pressure of the largest drop, while it is one body
     const scalarField p(obj.pressure());
@@ -188,17 +196,18 @@ bool Foam::functionObjects::collisionOutcome::execute()
 
     const sphCluster& big = clusters[0];
     file()
-        << t << tab << clusters.size() << tab << counts_.nDrops << tab
-        << counts_.nSatellites << tab << counts_.nStrays << tab
-        << mixing0_ << tab << mixing1_ << tab << regime_ << tab
+        << t << tab << clusters.size() << tab << a.counts.nDrops << tab
+        << a.counts.nSatellites << tab << a.counts.nStrays << tab
+        << a.mixing0 << tab << a.mixing1 << tab << a.regime << tab
         << big.semiAxes.x() << tab << big.semiAxes.y() << tab
         << big.semiAxes.z() << tab << big.mass/sum(par.dropMass) << tab
-        << pc << tab << penetration_ << tab << axial << tab << radial << endl;
+        << pc << tab << a.penetration << tab << axial << tab << radial
+        << endl;
 
-    Log << type() << " " << name() << ": " << regime_ << ", "
-        << counts_.nDrops << " drops, " << counts_.nSatellites
-        << " satellites, mixing " << mixing0_ << " " << mixing1_
-        << ", penetration " << penetration_ << endl;
+    Log << type() << " " << name() << ": " << a.regime << ", "
+        << a.counts.nDrops << " drops, " << a.counts.nSatellites
+        << " satellites, mixing " << a.mixing0 << " " << a.mixing1
+        << ", penetration " << a.penetration << endl;
 
     return true;
 }
@@ -215,6 +224,7 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
     const sphSystem& sph = obj.system();
     const collisionParameters& par = obj.parameters();
     const scalar rho0 = sph.eos().rho0();
+    const analysis& d = decided_;
 
     // Time average of the centre pressure over the last half of the samples
     scalar pc = 0, R = 0;
@@ -263,19 +273,24 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
         << "}" << nl;
     IOobject::writeDivider(os);
     os  << nl
-        << "// Collision outcome of sphDropletFoam at t = " << lastTime_
+        << "// Collision outcome of sphDropletFoam at t = " << last_.time
         << " s" << nl << nl
-        << "regime              " << regime_ << ";" << nl
-        << "time                " << lastTime_ << ";" << nl
-        << "nDrops              " << counts_.nDrops << ";" << nl
-        << "nSatellites         " << counts_.nSatellites << ";" << nl
-        << "nStrays             " << counts_.nStrays << ";" << nl
-        << "massInMesh          " << massFraction_ << ";"
-        << "   // of the initial mass; the rest left the mesh" << nl
-        << "mixingIndex         " << 0.5*(mixing0_ + mixing1_) << ";" << nl
-        << "mixingIndexDrops    (" << mixing0_ << " " << mixing1_ << ");"
+        << "regime              " << d.regime << ";" << nl
+        << "regimeTime          " << d.time << ";"
+        << "   // the last analysis with massInMesh >= " << minMassInMesh_
         << nl
-        << "penetration         " << penetration_ << ";"
+        << "time                " << last_.time << ";" << nl
+        << "finalRegime         " << last_.regime << ";   // at time" << nl
+        << "massInMesh          " << last_.massFraction << ";"
+        << "   // at time, of the initial mass; the rest left the mesh" << nl
+        << "massInMeshAtRegime  " << d.massFraction << ";" << nl
+        << "nDrops              " << d.counts.nDrops << ";" << nl
+        << "nSatellites         " << d.counts.nSatellites << ";" << nl
+        << "nStrays             " << d.counts.nStrays << ";" << nl
+        << "mixingIndex         " << 0.5*(d.mixing0 + d.mixing1) << ";" << nl
+        << "mixingIndexDrops    (" << d.mixing0 << " " << d.mixing1 << ");"
+        << nl
+        << "penetration         " << d.penetration << ";"
         << "   // 1 - (distance of the drops' centres)/(R1 + R2)" << nl
         << "touchTime           " << touchTime_ << ";" << nl
         << "mergeTime           " << mergeTime_ << ";" << nl
@@ -335,5 +350,14 @@ bool Foam::functionObjects::collisionOutcome::end()
 {
     // Time executes the function objects once more before end()
     writeSummary();
+    if (last_.massFraction < minMassInMesh_)
+    {
+        Info<< type() << " " << name() << ": only "
+            << 100*last_.massFraction << "% of the mass is in the mesh at t = "
+            << last_.time << " s (" << last_.regime << "); the regime "
+            << decided_.regime << " is that of t = " << decided_.time
+            << " s, the last time with at least " << 100*minMassInMesh_
+            << "%" << endl;
+    }
     return true;
 }

@@ -56,8 +56,17 @@ Description
         mixingThreshold         0.02;
         penetrationThreshold    0.3;
         reflexiveMaxB           0.3;
+
+        // The regime is that of the last execution with at least this
+        // fraction of the initial mass in the mesh (optional)
+        minMassInMesh           0.95;
     }
     \endverbatim
+
+    The summary's regime, regimeTime, nDrops, mixing and penetration are
+    those of that execution, so drops that fly out of the mesh after they
+    separate keep the regime they separated in; finalRegime and
+    massInMesh are those of the last execution.
 
 \*---------------------------------------------------------------------------*/
 
@@ -91,13 +100,25 @@ class collisionOutcome
         DynamicList<scalar> pCentres_;
         DynamicList<scalar> radii_;
 
-        //- The last analysis
-        word regime_;
-        collisionRegime::counts counts_;
-        scalar mixing0_, mixing1_;
-        scalar penetration_;
-        scalar massFraction_;
-        scalar lastTime_;
+        //- One analysis: the regime and what it rests on
+        struct analysis
+        {
+            word regime;
+            collisionRegime::counts counts;
+            scalar mixing0, mixing1;
+            scalar penetration;
+            scalar massFraction;
+            scalar time;
+        };
+
+        //- The latest analysis
+        analysis last_;
+
+        //- The latest analysis with at least minMassInMesh of the mass in
+        //  the mesh: the one the summary reports
+        analysis decided_;
+
+        scalar minMassInMesh_;
 
     //- Write the summary dictionary
     void writeSummary() const;
