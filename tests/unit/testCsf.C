@@ -3,6 +3,7 @@
 #include "csf.H"
 #include "sphSystem.H"
 #include "testHelpers.H"
+#include "testRateLoop.H"
 #include <gtest/gtest.h>
 
 using namespace Foam;
@@ -100,20 +101,5 @@ TEST(csf, rateLoopAddsTheTerm)
     (
         sphTest::dictFromString(text("model none;")), drop(), dx, bigBox
     );
-    withCsf.start();
-    without.start();
-    const sphParticles& cloud = withCsf.cloud();
-    vectorField a(cloud.size(), Zero);
-    withCsf.surfaceTensionModel().addAcceleration
-    (
-        cloud, cloud.rho, withCsf.neighbours(), withCsf.kernel(), a
-    );
-    const scalar aMax = max(mag(a));
-    EXPECT_GT(aMax, 0);
-    forAll(a, i)
-    {
-        ASSERT_EQ(cloud.origId[i], without.cloud().origId[i]);
-        const vector d(cloud.dUdt[i] - without.cloud().dUdt[i]);
-        EXPECT_LE(mag(d - a[i]), 1e-9*aMax) << i;
-    }
+    sphTest::expectRateLoopAddsSurfaceForce(withCsf, without);
 }

@@ -1,10 +1,12 @@
 // A pair term added as one model of its own, registered by name, that the
-// fused rate loop sums without sphSystem or the loop knowing of it
+// fused rate loop sums without sphSystem or the loop knowing of it; and
+// pairwiseForce's term, which gives the force of its own neighbour pass
 #include "surfaceTension.H"
 #include "sphPairTerm.H"
 #include "sphSystem.H"
 #include "addToRunTimeSelectionTable.H"
 #include "testHelpers.H"
+#include "testRateLoop.H"
 #include <gtest/gtest.h>
 
 namespace Foam
@@ -132,21 +134,43 @@ TEST(pairTerm, aModelOfItsOwnJoinsTheRateLoop)
         sphTest::dictFromString(base + " surfaceTension { model none; }"),
         sphTest::lattice(8, dx, 1000), dx, box
     );
-    with.start();
-    without.start();
-    const sphParticles& cloud = with.cloud();
+    sphTest::expectRateLoopAddsSurfaceForce(with, without);
+}
 
-    vectorField a(cloud.size(), Zero);
-    with.surfaceTensionModel().addAcceleration
+
+TEST(pairTerm, pairwiseForceIsATermOfTheLoop)
+{
+    // The loop run with pairwiseForce's term less the loop run without a
+    // term, on the same state, is the force of its own neighbour pass
+    const scalar dx = 1e-6;
+    const boundBox box(vector::uniform(-1), vector::uniform(1));
+    sphSystem sph
     (
-        cloud, cloud.rho, with.neighbours(), with.kernel(), a
+        sphTest::dictFromString
+        (
+            sphTest::sphPropertiesText("continuity")
+          + " surfaceTension { model pairwiseForce; sigma 0.0728; }"
+        ),
+        sphTest::lattice(8, dx, 1000), dx, box
     );
+    sph.start();
+    const fusedRateLoop::coefficients k{true, 0.1, 0.1, 0, 0, 0.5};
+    sphParticles bare(sph.cloud());
+    fusedRateLoop(bare, bare.U, bare.rho, sph.neighbours(), sph.kernel(), k)
+        .run(noPairTerm());
+    sphParticles full(sph.cloud());
+    const surfaceTension& model = sph.surfaceTensionModel();
+    model.pairTerm(full, full.rho, sph.neighbours(), sph.kernel())->runIn
+    (
+        fusedRateLoop(full, full.U, full.rho, sph.neighbours(), sph.kernel(), k)
+    );
+
+    vectorField a(full.size(), Zero);
+    model.addAcceleration(full, full.rho, sph.neighbours(), sph.kernel(), a);
     const scalar aMax = max(mag(a));
     EXPECT_GT(aMax, 0);
     forAll(a, i)
     {
-        ASSERT_EQ(cloud.origId[i], without.cloud().origId[i]);
-        const vector d(cloud.dUdt[i] - without.cloud().dUdt[i]);
-        EXPECT_LE(mag(d - a[i]), 1e-9*aMax) << i;
+        EXPECT_LE(mag(full.dUdt[i] - bare.dUdt[i] - a[i]), 1e-9*aMax) << i;
     }
 }
