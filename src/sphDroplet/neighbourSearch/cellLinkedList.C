@@ -106,8 +106,10 @@ void Foam::cellLinkedList::build
     build(x, newToOld);
 
     // Insertion sort within each cell: the cells are short, and from one
-    // step to the next mostly in order already
+    // step to the next mostly in order already; each cell is sorted on its
+    // own, so the order is the same on any thread count
     const label nc = nCells();
+    #pragma omp parallel for schedule(static)
     for (label c = 0; c < nc; ++c)
     {
         for (label k = cellStart_[c] + 1; k < cellStart_[c+1]; ++k)

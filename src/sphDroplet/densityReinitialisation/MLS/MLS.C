@@ -39,6 +39,7 @@ void Foam::densityReinitialisations::MLS::correct
 
     // Moment matrices, self term first
     std::vector<Mat4, Eigen::aligned_allocator<Mat4>> A(n);
+    #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         A[i].setZero();
@@ -76,6 +77,7 @@ void Foam::densityReinitialisations::MLS::correct
     }
 
     rhoNew.setSize(n);
+    #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         rhoNew[i] = cloud.mass[i]*W0*beta[i](0);
