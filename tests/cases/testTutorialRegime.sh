@@ -25,5 +25,17 @@ regime=$(value regime) nSat=$(value nSatellites) pen=$(value penetration) \
 echo "  $tutorial, $nParticles particles per drop to $endTime s: regime $regime," \
     "satellites $nSat, penetration $pen, mixing $mix, mass in mesh $inMesh"
 [ "$regime" = "$expected" ] || fail "$tutorial: regime $regime, expected $expected"
+# With a laminar viscosity, Oh of the liquid beside the effective one (to
+# the 6 digits foamDictionary prints)
+mu=$(value laminarViscosity)
+if [ "$mu" != 0 ]
+then
+    $PYTHON -c "import sys; Oh, OhL, r, m, mL = map(float, sys.argv[1:]);
+assert OhL > 0 and abs(Oh/OhL - r) < 2e-5*r and abs(r - m/mL) < 2e-5*r, (Oh, OhL, r)" \
+        "$(value ohnesorgeNumber)" "$(value ohnesorgeNumberLaminar)" \
+        "$(value viscosityRatio)" "$(value viscosity)" "$mu" \
+        || fail "$tutorial: ohnesorgeNumberLaminar or viscosityRatio"
+    echo "  Oh $(value ohnesorgeNumber) effective, $(value ohnesorgeNumberLaminar) of the liquid (viscosity x$(value viscosityRatio))"
+fi
 [ "$nSat" -ge "$minSat" ] || fail "$tutorial: $nSat satellites, expected at least $minSat"
 pass "$tutorial classifies as $expected"

@@ -246,6 +246,7 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
     const scalar sigmaModel = sph.sigma();
     const scalar sigmaWe = sigmaModel > 0 ? sigmaModel : sigma;
     const scalar mu = sph.effectiveMu();
+    const scalar muLaminar = sph.mu();
 
     // -1 marks a number that the run cannot define (no positive Laplace
     // pressure, or no viscosity)
@@ -334,7 +335,19 @@ void Foam::functionObjects::collisionOutcome::writeSummary() const
                (sigmaModel > 0 || sigma > 0) && mu > 0,
                par.ohnesorge(rho0, mu, sigmaWe)
            )
-        << nl << nl;
+        << "   // with viscosity" << nl
+        << "laminarViscosity    " << muLaminar << ";"
+        << "   // of the viscosity model (0: none)" << nl
+        << "viscosityRatio      "
+        << defined(muLaminar > 0, muLaminar > 0 ? mu/muLaminar : 0)
+        << "   // viscosity/laminarViscosity" << nl
+        << "ohnesorgeNumberLaminar "
+        << defined
+           (
+               (sigmaModel > 0 || sigma > 0) && muLaminar > 0,
+               par.ohnesorge(rho0, muLaminar, sigmaWe)
+           )
+        << "   // with laminarViscosity: the liquid's" << nl << nl;
     IOobject::writeEndDivider(os);
 }
 

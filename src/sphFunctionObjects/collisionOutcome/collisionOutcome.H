@@ -28,7 +28,9 @@ Description
         regime, expectedRegime (Foam::ashgrizPoo at weberNumber), nDrops,
         nSatellites, weberNumber, reynoldsNumber,
         ohnesorgeNumber, impactParameter, sizeRatio, sigmaLaplace, pCentre,
-        mixingIndex, and more.
+        mixingIndex, and more; ohnesorgeNumberLaminar beside ohnesorgeNumber
+        is that of the laminar viscosity alone, and viscosityRatio the
+        effective over the laminar viscosity.
 
     sigmaLaplace is measured as in the paper, from the pressure at the
     centre of the largest drop, with Young-Laplace in 3D (Delta p = 2
