@@ -82,6 +82,54 @@ struct noPairTerm
     {}
 };
 
+//- The term alone, as a gather of its own over the neighbours (a model's
+//  addAcceleration): the sums of the loop, adding to dUdt
+template<class Term>
+void gatherTerm
+(
+    const Term& term,
+    const vectorField& x,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel,
+    const scalarField& rho,
+    vectorField& dUdt
+)
+{
+    struct gather
+    {
+        const Term& term;
+        const sphKernel& kernel;
+        const scalarField& rho;
+        vectorField& dUdt;
+
+        struct accumulator
+        {
+            const Term& term;
+            const sphKernel& kernel;
+            typename Term::accumulator a;
+
+            inline void add(const label j, const vector& rij, const scalar r2)
+            {
+                scalar W, F;
+                kernel.WF(r2, W, F);
+                term.add(a, j, W, F, rij);
+            }
+        };
+
+        accumulator begin(const label i) const
+        {
+            return accumulator{term, kernel, term.begin(i)};
+        }
+
+        void end(const label i, const accumulator& acc) const
+        {
+            term.end(i, acc.a, rho[i], dUdt[i]);
+        }
+    };
+
+    neighbours.gather(x, kernel.rSupport2(), gather{term, kernel, rho, dUdt});
+}
+
 } // End namespace Foam
 
 #include "fusedRateLoopI.H"

@@ -56,51 +56,6 @@ void Foam::csfTerm::prepare
 }
 
 
-namespace
-{
-
-//- The term alone as a gather
-struct termGather
-{
-    const Foam::csfTerm& term;
-    const Foam::sphKernel& kernel;
-    const Foam::scalarField& rho;
-    Foam::vectorField& dUdt;
-
-    struct accumulator
-    {
-        const Foam::csfTerm& term;
-        const Foam::sphKernel& kernel;
-        Foam::csfTerm::accumulator a;
-
-        inline void add
-        (
-            const Foam::label j,
-            const Foam::vector& rij,
-            const Foam::scalar r2
-        )
-        {
-            if (!a.valid) return;
-            Foam::scalar W, F;
-            kernel.WF(r2, W, F);
-            term.add(a, j, W, F, rij);
-        }
-    };
-
-    accumulator begin(const Foam::label i) const
-    {
-        return accumulator{term, kernel, term.begin(i)};
-    }
-
-    void end(const Foam::label i, const accumulator& acc) const
-    {
-        term.end(i, acc.a, rho[i], dUdt[i]);
-    }
-};
-
-} // End anonymous namespace
-
-
 void Foam::csfTerm::addAcceleration
 (
     const sphParticles& cloud,
@@ -109,10 +64,5 @@ void Foam::csfTerm::addAcceleration
     vectorField& dUdt
 ) const
 {
-    neighbours.gather
-    (
-        cloud.x,
-        kernel_->rSupport2(),
-        termGather{*this, *kernel_, rho, dUdt}
-    );
+    gatherTerm(*this, cloud.x, neighbours, *kernel_, rho, dUdt);
 }

@@ -141,51 +141,6 @@ void Foam::surfaceTensions::pairwiseForce::calibrate
 }
 
 
-namespace
-{
-
-//- The pair force on particle i, summed in registers, added to dUdt/m_i
-template<class Force>
-struct pairForceGather
-{
-    const Force& force;
-    const Foam::scalarField& mass;
-    Foam::vectorField& dUdt;
-
-    struct accumulator
-    {
-        const Force& force;
-        Foam::scalar ax, ay, az;
-
-        inline void add
-        (
-            const Foam::label,
-            const Foam::vector& rij,
-            const Foam::scalar r2
-        )
-        {
-            const Foam::scalar r = std::sqrt(r2);
-            const Foam::scalar f = force(r);
-            ax += f*rij.x();
-            ay += f*rij.y();
-            az += f*rij.z();
-        }
-    };
-
-    accumulator begin(const Foam::label) const
-    {
-        return accumulator{force, 0, 0, 0};
-    }
-
-    void end(const Foam::label i, const accumulator& a) const
-    {
-        dUdt[i] += Foam::vector(a.ax, a.ay, a.az)/mass[i];
-    }
-};
-
-} // End anonymous namespace
-
-
 const Foam::sphPairTerm* Foam::surfaceTensions::pairwiseForce::pairTerm
 (
     const sphParticles& cloud,
@@ -211,20 +166,8 @@ void Foam::surfaceTensions::pairwiseForce::addAcceleration
     vectorField& dUdt
 ) const
 {
-    prepare(cloud, rho, kernel);
-    const scalar R = range_;
-    const scalar s = strength_;
-    // The force over r, which multiplies x_ij
-    const auto force = [R, s](const scalar r)
-    {
-        return s*force1(r, R)/max(r, VSMALL);
-    };
-    neighbours.gather
-    (
-        cloud.x,
-        sqr(R),
-        pairForceGather<decltype(force)>{force, cloud.mass, dUdt}
-    );
+    pairTerm(cloud, rho, neighbours, kernel);
+    gatherTerm(term_, cloud.x, neighbours, kernel, rho, dUdt);
 }
 
 
