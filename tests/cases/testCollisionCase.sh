@@ -1,7 +1,8 @@
 #!/bin/bash
 # collisionCase writes, for the tutorials' collisionDicts, the same cases as
 # the reference in collisionCase/reference (written by the utility's first,
-# Python version): every dictionary compared as foamDictionary -expand reads
+# Python version; the SPH box since sized by collisionSetup::sphBound): every
+# dictionary compared as foamDictionary -expand reads
 # it, every Allrun line by line (comments aside); collisionParameters and
 # vof/system/liquidRegions are the C++ version's additions. Then:
 #  - a collisionDict written with #include, $variables, #eval and units

@@ -77,6 +77,8 @@ bad unknownVofKey vof cellsPerDiameter -- -entry vof/cellsPerDiameter -set 30
 bad unknownSphKey sph particlesPerRadius -- -entry sph/particlesPerRadius -set 10
 bad truncated collisionDict -- sh 'head -c $(($(wc -c < "$f")*2/3)) "$f" > "$f.x" && mv "$f.x" "$f"'
 bad endBeforeWrite endTime writeInterval -- -entry writeInterval -set 1
+bad sphDomainTooSmall domain "cannot hold" -- -entry sph/domain -set "(6 3.5 3.5)"
+bad sphDomainScalar domain -- -entry sph/domain -set 6
 
 echo "$nCases bad collisionDicts"
 [ "$nFailed" -eq 0 ] || fail "$nFailed of $nCases bad collisionDicts not handled"

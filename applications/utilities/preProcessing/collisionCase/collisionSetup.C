@@ -22,7 +22,8 @@ static const wordList vofEntries
 });
 static const wordList sphEntries
 ({
-    "particlesPerDrop", "soundSpeedFactor", "soundSpeed", "alpha", "maxCo"
+    "particlesPerDrop", "soundSpeedFactor", "soundSpeed", "alpha", "maxCo",
+    "domain"
 });
 
 
@@ -261,6 +262,49 @@ Foam::collisionSetup::collisionSetup(const dictionary& dict)
     sphSpacing =
         D*Foam::cbrt(constant::mathematical::pi/6/particlesPerDrop);
     params = collisionParameters(D, sizeRatio, V, B, gap, rho);
+
+    const vector bound(sphBound());
+    sphDomain = sph.getOrDefault<vector>("domain", bound);
+    if (!(sphDomain.x() >= bound.x() && sphDomain.y() >= bound.y()
+       && sphDomain.z() >= bound.z()))
+    {
+        FatalIOErrorInFunction(sph)
+            << "entry 'domain' in " << sph.name() << ": the half-lengths "
+            << sphDomain << " (radii of the larger drop) cannot hold the drops"
+            << " until endTime " << endTime << " s; they need at least "
+            << bound << " (or leave the entry out)" << exit(FatalIOError);
+    }
+}
+
+
+Foam::vector Foam::collisionSetup::sphBound() const
+{
+    FixedList<point, 2> c;
+    FixedList<vector, 2> U;
+    params.layout(c, U);
+    const scalar Rl = D/2, radii[2] = {D/2, Ds/2};
+
+    // Coalescence's largest sheet: a disc whose two faces' surface energy is
+    // the drops' plus all the kinetic energy, Dm^2 = 2 (E/(pi sigma) + D^2 + Ds^2)
+    const scalar pi = constant::mathematical::pi;
+    const scalar ml = rho*pi*pow3(D)/6, ms = rho*pi*pow3(Ds)/6;
+    const scalar E = 0.5*ml*ms/(ml + ms)*sqr(V);
+    const scalar sheet = 0.5*Foam::sqrt(2*(E/(pi*sigma) + sqr(D) + sqr(Ds)));
+
+    // Twice that, so that a sheet spread too wide (a scheme's error, which
+    // the comparison is to show) is not clipped by the box
+    vector h(vector::uniform(2*sheet));
+    for (label k = 0; k < 2; ++k)
+    {
+        const scalar travel = mag(U[k])*endTime + radii[k];
+        h.x() = max(h.x(), mag(c[k].x()) + travel);
+        if (!headOn)
+        {
+            h.y() = max(h.y(), mag(c[k].y()) + travel);
+        }
+    }
+    // Half a radius more, so that the liquid at the bound is inside
+    return h/Rl + vector::uniform(0.5);
 }
 
 
@@ -302,6 +346,7 @@ Foam::dictionary Foam::collisionSetup::parametersDict() const
     d.add("vofVolumeScale", volumeScale());
     d.add("sphSpacing", sphSpacing);
     d.add("sphParticlesPerDrop", particlesPerDrop);
+    d.add("sphDomain", sphDomain);
     d.add("sphSoundSpeed", c0);
     return d;
 }

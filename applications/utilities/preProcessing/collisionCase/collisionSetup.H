@@ -21,10 +21,12 @@ Description
         endTime         2e-3;
         writeInterval   5e-5;
         vof { cellsPerRadius 15; wedgeAngle 5; maxCo 0.3; domain (6 3.5 3.5); }
-        sph { particlesPerDrop 2000; soundSpeedFactor 10; alpha 0.05; maxCo 0.3; }
+        sph { particlesPerDrop 2000; soundSpeedFactor 10; alpha 0.05; maxCo 0.3;
+              domain (20 4 4); }
     \endverbatim
     (the vof and sph entries are optional; soundSpeed [m/s] replaces
-    soundSpeedFactor). An entry may carry its units, e.g. rho [kg/m^3] 998,
+    soundSpeedFactor). Domains are half-lengths in radii of the larger drop;
+    the SPH one defaults to sphBound() and may not be smaller. An entry may carry its units, e.g. rho [kg/m^3] 998,
     which are checked. Unknown entries are errors, so that a misspelt one is
     not silently left at its default; values of one's own belong in a
     sub-dictionary 'variables' (referenced as $variables.name).
@@ -59,6 +61,7 @@ struct collisionSetup
         vector domain;
         label particlesPerDrop;
         scalar c0, sphAlpha, sphMaxCo;
+        vector sphDomain;
 
     // Derived
 
@@ -89,6 +92,14 @@ struct collisionSetup
     {
         return params.reynolds(rho, mu);
     }
+
+    //- Half-lengths, in radii of the larger drop, of a box that holds the
+    //  drops until endTime whatever the outcome: along the collision axis
+    //  (and across it, off-centre) each drop moves at most at its initial
+    //  speed, since the kinetic energy in the centre-of-mass frame cannot
+    //  grow; out of the plane of motion twice the radius of the sheet that
+    //  turns all the kinetic energy into surface
+    vector sphBound() const;
 
     //- The capillary time-step limit of Brackbill et al. (1992),
     //  sqrt(rho_avg dx^3/(2 pi sigma)), which interFoam does not apply

@@ -79,12 +79,10 @@ void Foam::writeSphCase
     tmpl::set(props, "viscosity/mu", tmpl::tokens(c.mu));
     tmpl::write(dir/"constant/sphProperties", props, source);
 
-    // A box that bounds the drops' motion; off-centre drops move apart in y
-    const scalar R = c.D/2;
-    const scalar hx = c.domain.x(), hz = c.domain.z();
-    const scalar hy = c.headOn ? c.domain.y() : max(c.domain.y(), 3.0);
-    const point lo(-hx*R, -hy*R, c.headOn ? -hy*R : -hz*R*1.5);
-    const point hi(hx*R, hy*R, c.headOn ? hy*R : hz*R*1.5);
+    // A box that holds the drops until the end whatever the outcome
+    // (collisionSetup::sphBound): the outcome does not depend on it
+    const point hi(c.sphDomain*(c.D/2));
+    const point lo(-hi);
     const List<point> box
     ({
         point(lo.x(), lo.y(), lo.z()), point(hi.x(), lo.y(), lo.z()),
