@@ -87,5 +87,11 @@ foreach(caseTest CollisionCase CollisionCaseBadInput VofPipeline ExpectedRegime)
         COMMAND bash ${CASES}/test${caseTest}.sh)
 endforeach()
 
+# The table of Ashgriz & Poo's boundaries against collisionCase's
+foreach(caseTest AshgrizPooBoundaries)
+    add_test(NAME case.${caseTest}
+        COMMAND bash ${CASES}/test${caseTest}.sh)
+endforeach()
+
 # The Python files: compile, pyflakes, the sphFoam package importable
 add_test(NAME case.Python COMMAND bash ${CASES}/testPython.sh)

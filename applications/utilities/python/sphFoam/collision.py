@@ -3,7 +3,8 @@
 <case>/sph and <case>/vof, and the drop counts and extents of both methods
 (major drops, satellites and extents as sphVofCompare defines them): the
 solver's own (the collisionOutcome function object) and those of the
-liquidRegions function object."""
+liquidRegions function object; Ashgriz & Poo's boundaries."""
+import io
 import os
 import subprocess
 
@@ -34,6 +35,15 @@ class Collision:
         self.expectedRegime = foamDict.word(path, "expectedRegime")
         self.headOn = foamDict.word(path, "headOn") == "true"
         self.vofDomain = foamDict.vector(path, "vofDomain")
+
+
+def boundaries(sizeRatio=1):
+    """B, We_R, We_S arrays of Ashgriz & Poo's boundaries as the C++
+    utility ashgrizPooBoundaries prints them (the formulas' one home); inf
+    where a boundary does not exist"""
+    r = subprocess.run(["ashgrizPooBoundaries", "-sizeRatio", str(sizeRatio)],
+                       capture_output=True, text=True, check=True)
+    return np.loadtxt(io.StringIO(r.stdout), unpack=True)
 
 
 def classify_history(rows, B, reflexiveMaxB=0.3):
