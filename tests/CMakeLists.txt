@@ -87,8 +87,10 @@ foreach(caseTest CollisionCase CollisionCaseBadInput VofPipeline ExpectedRegime)
         COMMAND bash ${CASES}/test${caseTest}.sh)
 endforeach()
 
-# The table of Ashgriz & Poo's boundaries against collisionCase's
-foreach(caseTest AshgrizPooBoundaries)
+# The regime map (collisionMap): the regimeMap tutorial's quick mode from a
+# copy, resumed and with a failing point; bad collisionMapDicts; the table
+# of Ashgriz & Poo's boundaries against collisionCase's
+foreach(caseTest RegimeMap RegimeMapBadInput AshgrizPooBoundaries)
     add_test(NAME case.${caseTest}
         COMMAND bash ${CASES}/test${caseTest}.sh)
 endforeach()
