@@ -1,7 +1,9 @@
 // Cell-linked list against brute force, after reordering
 #include "cellLinkedList.H"
+#include "candidateFilter.H"
 #include "testHelpers.H"
 #include <gtest/gtest.h>
+#include <cstring>
 #include <set>
 #include <vector>
 
@@ -80,4 +82,54 @@ TEST(cellLinkedList, threadedVisitMatchesSerial)
     {
         EXPECT_EQ(a[i], b[i]);
     }
+}
+
+// The AVX-512 candidate filter selects what the portable one does, in the
+// same order and with the same r2, bit for bit: ranges of every length
+// (the masked tail), the particle itself inside and outside them
+TEST(candidateFilter, avx512EqualsPortable)
+{
+    if (!candidateFilter::avx512Available())
+    {
+        GTEST_SKIP() << "no AVX-512 on this processor";
+    }
+    const scalar L = 10e-6, rc = 2.6e-6;
+    sphParticles cloud(sphTest::randomCloud(400, L, 3));
+    const label n = cloud.size();
+    std::vector<label> nbA(n + 8), nbB(n + 8);
+    std::vector<scalar> r2A(n + 8), r2B(n + 8);
+    label nTotal = 0;
+    for (label len = 0; len <= 19; ++len)
+    {
+        // Ranges of lengths len, len + 1, ..., at varying starts
+        label rBegin[5], rEnd[5], start = 3*len;
+        for (label r = 0; r < 5; ++r)
+        {
+            rBegin[r] = start % (n - 30);
+            rEnd[r] = rBegin[r] + (len + r) % 20;
+            start += 61;
+        }
+        for (const label i : {rBegin[0], rBegin[2] + len/2, n - 1})
+        {
+            const label kA = candidateFilter::portable
+            (
+                cloud.x[i], i, cloud.x.cdata(), rBegin, rEnd, 5, rc*rc,
+                nbA.data(), r2A.data()
+            );
+            const label kB = candidateFilter::avx512
+            (
+                cloud.x[i], i, cloud.x.cdata(), rBegin, rEnd, 5, rc*rc,
+                nbB.data(), r2B.data()
+            );
+            ASSERT_EQ(kA, kB) << "ranges from length " << len;
+            for (label k = 0; k < kA; ++k)
+            {
+                EXPECT_EQ(nbA[k], nbB[k]);
+                EXPECT_EQ(0, std::memcmp(&r2A[k], &r2B[k], sizeof(scalar)));
+                EXPECT_NE(nbA[k], i);
+            }
+            nTotal += kA;
+        }
+    }
+    EXPECT_GT(nTotal, 100);
 }

@@ -32,6 +32,7 @@ Description
 #include "sigFpe.H"
 
 #include "sphSystem.H"
+#include "candidateFilter.H"
 #include "dropletSet.H"
 #include "sphCloudIO.H"
 #include "sphVTKWriter.H"
@@ -76,7 +77,9 @@ int main(int argc, char *argv[])
     {
         omp_set_num_threads(args.get<label>("threads"));
     }
-    Info<< "Threads: " << omp_get_max_threads() << nl << endl;
+    Info<< "Threads: " << omp_get_max_threads()
+        << ", neighbour filter: " << candidateFilter::selectedName() << nl
+        << endl;
 
     #include "createFields.H"
 

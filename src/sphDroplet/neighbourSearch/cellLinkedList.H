@@ -28,6 +28,7 @@ SourceFiles
 #include "vectorField.H"
 #include "labelList.H"
 #include "point.H"
+#include "candidateFilter.H"
 #include <vector>
 
 namespace Foam
@@ -230,13 +231,14 @@ inline void Foam::cellLinkedList::visitCell
         nCandidates += rEnd[r] - rBegin[r];
     }
 
-    // Per-thread buffers of the neighbours of one particle
+    // Per-thread buffers of the neighbours of one particle (the filter may
+    // write 8 entries past the last)
     thread_local std::vector<label> nbr;
     thread_local std::vector<scalar> nbrR2;
-    if (label(nbr.size()) < nCandidates)
+    if (label(nbr.size()) < nCandidates + 8)
     {
-        nbr.resize(2*nCandidates);
-        nbrR2.resize(2*nCandidates);
+        nbr.resize(2*nCandidates + 8);
+        nbrR2.resize(2*nCandidates + 8);
     }
     label* __restrict__ nb = nbr.data();
     scalar* __restrict__ nr2 = nbrR2.data();
@@ -246,24 +248,10 @@ inline void Foam::cellLinkedList::visitCell
     for (label i = iBegin; i < iEnd; ++i)
     {
         const scalar xi = xp[i].x(), yi = xp[i].y(), zi = xp[i].z();
-
-        // Branch-free filter of the candidates: the test is taken about
-        // one time in four, which a branch would mispredict
-        label k = 0;
-        for (label r = 0; r < nRanges; ++r)
-        {
-            const label jEnd = rEnd[r];
-            for (label j = rBegin[r]; j < jEnd; ++j)
-            {
-                const scalar dx = xi - xp[j].x();
-                const scalar dy = yi - xp[j].y();
-                const scalar dz = zi - xp[j].z();
-                const scalar r2 = dx*dx + dy*dy + dz*dz;
-                nb[k] = j;
-                nr2[k] = r2;
-                k += (r2 < r2Max) & (j != i);
-            }
-        }
+        const label k = candidateFilter::selected
+        (
+            xp[i], i, xp, rBegin, rEnd, nRanges, r2Max, nb, nr2
+        );
 
         auto acc = g.begin(i);
         for (label n = 0; n < k; ++n)

@@ -45,6 +45,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sphSystem.H"
+#include "candidateFilter.H"
 #include "IStringStream.H"
 #include "IFstream.H"
 #include "OSspecific.H"
@@ -289,6 +290,10 @@ int main(int argc, char** argv)
 {
     // Quiet model construction
     Foam::messageStream::level = 0;
+    ::benchmark::AddCustomContext
+    (
+        "neighbour filter", Foam::candidateFilter::selectedName()
+    );
     ::benchmark::Initialize(&argc, argv);
     ::benchmark::RunSpecifiedBenchmarks();
     ::benchmark::Shutdown();

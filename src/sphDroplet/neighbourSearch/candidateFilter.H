@@ -1,0 +1,89 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Namespace
+    Foam::candidateFilter
+
+Description
+    The first half of every neighbour loop: of the candidates j in the
+    contiguous ranges [rBegin[r], rEnd[r]) of the surrounding cells, those
+    with j != i and |x_i - x_j|^2 < r2Max, in order, with their r2.
+
+    Two implementations that select the same candidates in the same order
+    with the same r2, bit for bit: a portable one, and one with AVX-512
+    (eight candidates at a time, the positions loaded as stored and
+    compressed in registers), chosen once when the library loads if the
+    processor has AVX-512F and VL. SPH_CANDIDATE_FILTER=portable in the
+    environment selects the portable one (for measurements).
+
+SourceFiles
+    candidateFilter.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef candidateFilter_H
+#define candidateFilter_H
+
+#include "vector.H"
+#include "label.H"
+
+namespace Foam
+{
+namespace candidateFilter
+{
+
+//- Writes the selected candidates' indices to nb and their r2 to nr2 and
+//  returns their number; nb and nr2 hold at least 8 more entries than
+//  there are candidates
+typedef label (*function)
+(
+    const vector& xi,
+    const label i,
+    const vector* __restrict__ x,
+    const label* rBegin,
+    const label* rEnd,
+    const label nRanges,
+    const scalar r2Max,
+    label* __restrict__ nb,
+    scalar* __restrict__ nr2
+);
+
+label portable
+(
+    const vector& xi,
+    const label i,
+    const vector* __restrict__ x,
+    const label* rBegin,
+    const label* rEnd,
+    const label nRanges,
+    const scalar r2Max,
+    label* __restrict__ nb,
+    scalar* __restrict__ nr2
+);
+
+//- Only where avx512Available()
+label avx512
+(
+    const vector& xi,
+    const label i,
+    const vector* __restrict__ x,
+    const label* rBegin,
+    const label* rEnd,
+    const label nRanges,
+    const scalar r2Max,
+    label* __restrict__ nb,
+    scalar* __restrict__ nr2
+);
+
+bool avx512Available();
+
+//- The implementation in use
+extern const function selected;
+
+//- Its name: "avx512" or "portable"
+const char* selectedName();
+
+} // End namespace candidateFilter
+} // End namespace Foam
+
+#endif
