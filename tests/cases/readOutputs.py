@@ -10,14 +10,6 @@ case, nExpected, nTimes = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 fields = ["U", "rho", "p", "e", "mass", "dropId", "n", "origId"]
 
 
-def blocks(data):
-    it = data.NewIterator()
-    it.InitTraversal()
-    while not it.IsDoneWithTraversal():
-        yield it.GetCurrentMetaData().Get(data.NAME()), it.GetCurrentDataObject()
-        it.GoToNextItem()
-
-
 def check(cond, msg):
     if not cond:
         print("readOutputs: FAILED: " + msg)
@@ -35,8 +27,13 @@ reader.MeshRegions = ["lagrangian/sphCloud"]
 reader.LagrangianArrays = fields
 for t in times:
     reader.UpdatePipeline(t)
-    cloud = [b for name, b in blocks(servermanager.Fetch(reader))
-             if name == "sphCloud"]
+    data, cloud = servermanager.Fetch(reader), []
+    it = data.NewIterator()
+    it.InitTraversal()
+    while not it.IsDoneWithTraversal():
+        if it.GetCurrentMetaData().Get(data.NAME()) == "sphCloud":
+            cloud.append(it.GetCurrentDataObject())
+        it.GoToNextItem()
     check(len(cloud) == 1, "no sphCloud block at t = %g" % t)
     pts = cloud[0]
     check(pts.GetNumberOfPoints() == nExpected,
@@ -44,8 +41,8 @@ for t in times:
     pd = pts.GetPointData()
     for f in fields:
         arr = pd.GetArray(f)
-        check(arr is not None, "field %s missing at t = %g" % (f, t))
-        check(arr.GetNumberOfTuples() == nExpected, "field %s size" % f)
+        check(arr is not None and arr.GetNumberOfTuples() == nExpected,
+              "field %s missing or of the wrong size at t = %g" % (f, t))
     check(pd.GetArray("U").GetNumberOfComponents() == 3, "U is not a vector")
     rng = pd.GetArray("dropId").GetRange()
     check(rng == (0.0, 1.0), "dropId range %s" % (rng,))
