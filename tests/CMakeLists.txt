@@ -69,17 +69,21 @@ foreach(validation conservation oscillatingDrop convergence)
         COMMAND bash ${CASES}/testTutorialCopy.sh
             sphDropletFoam/validation/${validation} --quick)
 endforeach()
-set(VALIDATION ${CMAKE_CURRENT_SOURCE_DIR}/../tutorials/sphDropletFoam/validation)
 # The pairwise force over 20 capillary times without dissipation: energy
 # conserved, kinetic energy not growing, no particle lost (its level, 5% of
 # sigma A from the lattice's release, is above the 1% target)
 add_test(NAME case.Validation.inviscidDrop
-    COMMAND bash ${VALIDATION}/inviscidDrop/Allrun --quick
+    COMMAND bash ${CASES}/testTutorialCopy.sh
+        sphDropletFoam/validation/inviscidDrop --quick
         --targets growth,energy,radius,removed)
 foreach(tutorial headOnCollision offCentreCollision)
     add_test(NAME case.Tutorial.${tutorial}
         COMMAND bash ${CASES}/testTutorialCopy.sh interFoam/${tutorial} --quick)
 endforeach()
+# The cross-check matrix's quick mode on one of its cases
+add_test(NAME case.Tutorial.crossCheckMatrix
+    COMMAND bash ${CASES}/testTutorialCopy.sh interFoam/crossCheckMatrix
+        --quick headOnWe4.5)
 
 # interFoam (VOF) companion cases and the SPH-VOF cross-check
 foreach(caseTest CollisionCase CollisionCaseBadInput VofPipeline ExpectedRegime)

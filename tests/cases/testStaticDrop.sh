@@ -5,11 +5,15 @@
 # surface curvature that sphModelFields writes (checkCurvature) is within 1%
 # of 2/R, and checkDissipation reads its heating fields; the lattice split
 # sum of the pairwiseForce offset (checkPairPressure --lattice) is -0.776.
+# Run from a copy of the validation folder, as a user runs it.
 . "$(dirname "$0")/common.sh"
-validation="$testsDir/../tutorials/sphDropletFoam/validation"
-SPH_LAPLACE_TOLERANCE=0.03 "$validation/staticDrop/Allrun" --quick \
+copy="$runRoot/staticDropCopy"
+rm -rf "$copy" && mkdir -p "$copy" || fail "mkdir $copy"
+cp -r "$testsDir/../tutorials/sphDropletFoam/validation" "$copy/"
+validation="$copy/validation"
+(cd "$validation/staticDrop" && SPH_TEST_RUN_DIR="" SPH_LAPLACE_TOLERANCE=0.03 ./Allrun --quick) \
     || fail "Laplace pressure outside 3%"
-run=$(ls -d "${SPH_TEST_RUN_DIR:-$validation/staticDrop/postProcessing}"/staticDropRuns/*/)
+run=$(ls -d "$validation/staticDrop/postProcessing/staticDropRuns"/*/)
 "$validation/staticDrop/checkCurvature" "$run" > "$run/log.checkCurvature" 2>&1 \
     || { cat "$run/log.checkCurvature"; fail "checkCurvature"; }
 cat "$run/log.checkCurvature"
