@@ -32,22 +32,9 @@ namespace Foam
 namespace candidateFilter
 {
 
-//- Writes the selected candidates' indices to nb and their r2 to nr2 and
-//  returns their number; nb and nr2 hold at least 8 more entries than
+//- Each writes the selected candidates' indices to nb and their r2 to nr2
+//  and returns their number; nb and nr2 hold at least 8 more entries than
 //  there are candidates
-typedef label (*function)
-(
-    const vector& xi,
-    const label i,
-    const vector* __restrict__ x,
-    const label* rBegin,
-    const label* rEnd,
-    const label nRanges,
-    const scalar r2Max,
-    label* __restrict__ nb,
-    scalar* __restrict__ nr2
-);
-
 label portable
 (
     const vector& xi,
@@ -76,6 +63,8 @@ label avx512
 );
 
 bool avx512Available();
+
+typedef decltype(&portable) function;
 
 //- The implementation in use
 extern const function selected;
