@@ -23,11 +23,8 @@ def field(d, name):
     return np.concatenate(parts)
 
 
-def order(d):
-    return np.argsort(field(d, "origId"), kind="stable")
-
-
-oa, ob = order(a), order(b)
+# the particles in the order of their origId
+oa, ob = (np.argsort(field(d, "origId"), kind="stable") for d in (a, b))
 ok = True
 for name in ["positions", "U", "rho", "e", "mass", "dropId", "origId"]:
     fa, fb = field(a, name), field(b, name)

@@ -1,9 +1,7 @@
-"""A collision case written by collisionCase: <case>/collisionParameters
-(the numbers collisionCase derived, with Ashgriz & Poo's expected regime),
-<case>/sph and <case>/vof, and the drop counts and extents of both methods
-(major drops, satellites and extents as sphVofCompare defines them): the
-solver's own (the collisionOutcome function object) and those of the
-liquidRegions function object; Ashgriz & Poo's boundaries."""
+"""A collision case written by collisionCase: its collisionParameters, the
+drop counts and extents of its sph/ and vof/ runs (the collisionOutcome and
+liquidRegions function objects'), the regimes compared, Ashgriz & Poo's
+boundaries."""
 import io
 import os
 import subprocess
@@ -12,29 +10,28 @@ import numpy as np
 
 from . import fields, foamDict
 
-_NAMES = ["rho", "mu", "sigma", "densityRatio", "viscosityRatio",
-          "writeInterval", "weberNumber", "relativeVelocity",
-          "impactParameter", "sizeRatio", "diameter", "diameterSmall",
-          "ohnesorgeNumber", "reynoldsNumber", "weberReflexive",
-          "weberStretching", "vofCellsPerRadius", "vofWedgeAngle",
-          "vofCellSize", "vofVolumeScale", "sphSpacing",
-          "sphParticlesPerDrop", "sphSoundSpeed"]
-
 
 class Collision:
     """The entries of <case>/collisionParameters as attributes (weberNumber,
-    impactParameter, ..., expectedRegime, headOn)"""
+    impactParameter, ..., expectedRegime, vofDomain; headOn a bool)"""
 
     def __init__(self, case):
         path = os.path.join(case, "collisionParameters")
         if not os.path.isfile(path):
             raise foamDict.FoamDictError(
                 "%s: missing (write the case with collisionCase)" % path)
-        for n in _NAMES:
-            setattr(self, n, foamDict.scalar(path, n))
-        self.expectedRegime = foamDict.word(path, "expectedRegime")
-        self.headOn = foamDict.word(path, "headOn") == "true"
-        self.vofDomain = foamDict.vector(path, "vofDomain")
+        for n in foamDict.keywords(path):
+            if n != "FoamFile":
+                setattr(self, n, foamDict.value(path, n))
+        self.headOn = self.headOn == "true"
+
+
+def category(regime):
+    """The class in which regimes are compared: coalescence with or without
+    satellites and fragmentation are coalescence"""
+    if regime and (regime.startswith("coalescence") or regime == "fragmentation"):
+        return "coalescence"
+    return regime
 
 
 def boundaries(sizeRatio=1):
@@ -99,11 +96,9 @@ def vofHistory(vof):
                        "liquidRegions.dat")
     if os.path.exists(dat):
         os.remove(dat)
-    r = subprocess.run(
-        ["postProcess", "-case", vof, "-dict",
-         os.path.abspath(os.path.join(vof, "system",
-                                      "liquidRegions")),
-         "-fields", "(alpha.water)"], capture_output=True, text=True)
+    r = subprocess.run(["postProcess", "-case", vof, "-dict",
+                        os.path.abspath(os.path.join(vof, "system", "liquidRegions")),
+                        "-fields", "(alpha.water)"], capture_output=True, text=True)
     if r.returncode != 0 or not os.path.isfile(dat):
         raise RuntimeError("postProcess liquidRegions failed in %s:\n%s"
                            % (vof, r.stdout[-2000:] + r.stderr))

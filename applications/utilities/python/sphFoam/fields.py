@@ -9,12 +9,11 @@ import subprocess
 import numpy as np
 
 
-def _afterHeader(text):
-    return text[text.index("}", text.index("FoamFile")) + 1:]
-
-
-def _list(body, path):
-    """The values of the first list of body: an (N,) or (N, k) array"""
+def readList(path):
+    """The values of a lagrangian field: an (N,) or (N, k) array"""
+    with open(path) as f:
+        text = f.read()
+    body = text[text.index("}", text.index("FoamFile")) + 1:]
     head, _, rest = body.partition("(")
     if "{" in head:
         # uniform: N{value}
@@ -29,18 +28,6 @@ def _list(body, path):
     if n and len(vals) % n:
         raise ValueError("%s: %d values for %d entries" % (path, len(vals), n))
     return vals.reshape(n, -1) if n and len(vals) > n else vals
-
-
-def readList(path):
-    """A lagrangian field"""
-    with open(path) as f:
-        return _list(_afterHeader(f.read()), path)
-
-
-def positions(path):
-    """The points of a cloud's positions file (the cell of each is dropped)"""
-    p = readList(path)
-    return p[:, :3] if p.ndim == 2 else p.reshape(-1, 3)
 
 
 def timeDirs(case):
@@ -63,10 +50,12 @@ def lastTime(case):
 
 def cloudField(case, field, time=None):
     """A field of lagrangian/sphCloud at a time folder (default: the last);
-    positions as (N, 3) points"""
-    path = os.path.join(case, time or lastTime(case), "lagrangian",
-                        "sphCloud", field)
-    return positions(path) if field == "positions" else readList(path)
+    positions as (N, 3) points (the cell of each is dropped)"""
+    v = readList(os.path.join(case, time or lastTime(case), "lagrangian",
+                              "sphCloud", field))
+    if field != "positions":
+        return v
+    return v[:, :3] if v.ndim == 2 else v.reshape(-1, 3)
 
 
 def modelFields(run, *names):

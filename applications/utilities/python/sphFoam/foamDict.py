@@ -32,8 +32,9 @@ def scalar(path, name, default=None):
                             % (path, name, text))
 
 
-def vector(path, name):
-    text = entry(path, name)
+def vector(path, name, text=None):
+    """A vector entry as [x, y, z] (from its text if that is given)"""
+    text = text or entry(path, name)
     parts = text.strip("() ").split()
     if not (text.startswith("(") and len(parts) == 3):
         raise FoamDictError("%s: entry '%s': '%s' is not a vector"
@@ -41,15 +42,25 @@ def vector(path, name):
     return [float(x) for x in parts]
 
 
-def word(path, name, default=None):
-    return entry(path, name, default)
+def value(path, name):
+    """An entry as a vector, a number or (as text) a word"""
+    text = entry(path, name)
+    try:
+        return vector(path, name, text) if text.startswith("(") else float(text)
+    except ValueError:
+        return text
 
 
-def keywords(path, name):
-    """The keywords of a sub-dictionary, in order"""
-    r = subprocess.run(["foamDictionary", "-entry", name, "-keywords",
-                        str(path)], capture_output=True, text=True)
+word = entry
+
+
+def keywords(path, name=None):
+    """The keywords of a sub-dictionary (of the file without a name), in
+    order"""
+    r = subprocess.run(["foamDictionary", "-keywords", str(path)]
+                       + (["-entry", name] if name else []),
+                       capture_output=True, text=True)
     if r.returncode != 0:
-        raise FoamDictError("%s: entry '%s' is not a sub-dictionary"
-                            % (path, name))
+        raise FoamDictError("%s: %s" % (path, "entry '%s' is not a sub-dictionary"
+                                        % name if name else "not a dictionary"))
     return r.stdout.split()

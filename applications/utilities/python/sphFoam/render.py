@@ -1,7 +1,5 @@
 """ParaView pictures for the pvbatch scripts sphRenderSequence and
-sphVofRender: a white render view with a text label, a time series and its
-times, colouring by a point array, the SPH particles coloured by drop, and
-the PNG of a view."""
+sphVofRender: view, label, time series, colouring, particles, PNG."""
 import os
 
 from paraview.simple import (ColorBy, GetActiveViewOrCreate,
