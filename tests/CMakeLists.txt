@@ -34,7 +34,8 @@ foreach(caseTest Conservation Outputs Restart BadInput Removal Threads Outcome S
 endforeach()
 
 # Exact restart with each model switched on in turn
-foreach(variant surfaceTension.none surfaceTension.csf surfaceTension.pairwiseForce
+foreach(variant surfaceTension.none surfaceTension.csf surfaceTension.csfCurrentNormals
+        surfaceTension.pairwiseForce
         surfaceTension.areaEnergy
         viscosity.artificial viscosity.morris viscosity.monaghanCleary
         densityReinitialisation.none densityReinitialisation.summation

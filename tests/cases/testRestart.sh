@@ -4,7 +4,7 @@
 #   testRestart.sh            the small collision (MLS, artificial viscosity)
 #   testRestart.sh <variant>  the same with one model switched, run for a
 #                             few dozen steps: surfaceTension.{none,csf,
-#                             pairwiseForce,areaEnergy}, viscosity.{artificial,morris,
+#                             csfCurrentNormals,pairwiseForce,areaEnergy}, viscosity.{artificial,morris,
 #                             monaghanCleary}, densityReinitialisation.{none,
 #                             summation,shepard,MLS}, particleShifting
 . "$(dirname "$0")/common.sh"
@@ -22,6 +22,8 @@ setUp()
         default) return 0 ;;
         surfaceTension.none|surfaceTension.csf|surfaceTension.pairwiseForce|surfaceTension.areaEnergy)
             "${set[@]}" surfaceTension -set "{ model $model; sigma 0.0728; }" ;;
+        surfaceTension.csfCurrentNormals)
+            "${set[@]}" surfaceTension -set "{ model csf; sigma 0.0728; laggedNormals false; }" ;;
         viscosity.artificial)
             foamDictionary "$dir/$S" -entry artificialViscosity -remove > /dev/null
             "${set[@]}" viscosity -set "{ model artificial; alpha 0.1; beta 0.2; }" ;;

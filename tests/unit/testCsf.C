@@ -2,6 +2,7 @@
 // of the curvature that csf::curvature reports (and sphModelFields writes)
 #include "csf.H"
 #include "sphSystem.H"
+#include "sphOperators.H"
 #include "testHelpers.H"
 #include "testRateLoop.H"
 #include <gtest/gtest.h>
@@ -40,7 +41,7 @@ std::string text(const std::string& surfaceTension)
 }
 
 const std::string csfEntries =
-    "model csf; sigma 0.0728; depthCorrection true;";
+    "model csf; sigma 0.0728; depthCorrection true; laggedNormals false;";
 
 } // End anonymous namespace
 
@@ -102,4 +103,55 @@ TEST(csf, rateLoopAddsTheTerm)
         sphTest::dictFromString(text("model none;")), drop(), dx, bigBox
     );
     sphTest::expectRateLoopAddsSurfaceForce(withCsf, without);
+}
+
+
+TEST(csf, laggedNormalsAreTheLastEvaluationsColour)
+{
+    const std::string lagged =
+        "model csf; sigma 0.0728; depthCorrection true;";
+    sphSystem sph(sphTest::dictFromString(text(lagged)), drop(), dx, bigBox);
+    sphSystem ref(sphTest::dictFromString(text(csfEntries)), drop(), dx, bigBox);
+
+    // The first evaluation has no cache: it runs the colour pass, as
+    // current normals do, and the loop leaves the same colour in the cache
+    sph.start();
+    ref.start();
+    const sphParticles& cloud = sph.cloud();
+    scalarField c;
+    vectorField g;
+    sphTools::colourAndGradient
+    (
+        cloud.x, cloud.mass/cloud.rho, sph.neighbours(), sph.kernel(), c, g
+    );
+    EXPECT_GT(min(c), 0);
+    forAll(c, i)
+    {
+        EXPECT_EQ(cloud.colour[i], c[i]) << i;
+        EXPECT_EQ(cloud.gradColour[i], g[i]) << i;
+        EXPECT_EQ(cloud.dUdt[i], ref.cloud().dUdt[i]) << i;
+    }
+
+    // At the same positions the cached normals are the present ones: a
+    // second evaluation from the cache gives the same rates bit for bit
+    sph.start();
+    forAll(c, i)
+    {
+        EXPECT_EQ(cloud.dUdt[i], ref.cloud().dUdt[i]) << i;
+    }
+
+    // After a step the force is that of the normals one step back: close
+    // to the present normals' but not the same
+    const scalar dt = 0.2*sph.stableDeltaT(0.2);
+    sph.evolve(dt);
+    ref.evolve(dt);
+    scalar dMax = 0, aMax = 0;
+    forAll(c, i)
+    {
+        ASSERT_EQ(cloud.origId[i], ref.cloud().origId[i]);
+        dMax = max(dMax, mag(cloud.dUdt[i] - ref.cloud().dUdt[i]));
+        aMax = max(aMax, mag(ref.cloud().dUdt[i]));
+    }
+    EXPECT_GT(dMax, 0);
+    EXPECT_LT(dMax, 1e-2*aMax);
 }

@@ -86,6 +86,25 @@ void readField
     values.transfer(field);
 }
 
+
+// Read one field of the cloud if the time folder holds it
+template<class Type>
+void readOptionalField
+(
+    const Foam::Time& runTime,
+    const Foam::fileName& local,
+    const Foam::word& name,
+    const Foam::label n,
+    Foam::List<Type>& values
+)
+{
+    Foam::IOobject io(name, runTime.timeName(), local, runTime);
+    if (io.typeHeaderOk<Foam::IOField<Type>>(true))
+    {
+        readField(runTime, local, name, n, values);
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -159,6 +178,17 @@ void Foam::sphCloudIO::write
     writeField(runTime_, local, dir, "drhodt", cloud.drhodt);
     writeField(runTime_, local, dir, "dedt", cloud.dedt);
     writeField(runTime_, local, dir, "dxXSPH", cloud.dxXSPH);
+    // The lagged normals' colour, where a surface force keeps one (a
+    // restart then continues with it)
+    if
+    (
+        cloud.size() && cloud.colour.size() == cloud.size()
+     && min(cloud.colour) > 0
+    )
+    {
+        writeField(runTime_, local, dir, "colour", cloud.colour);
+        writeField(runTime_, local, dir, "gradColour", cloud.gradColour);
+    }
 
     // Cloud properties, for decomposePar
     {
@@ -335,6 +365,8 @@ void Foam::sphCloudIO::read
     readField(runTime_, local, "dedt", n, cloud.dedt);
     readField(runTime_, local, "dxXSPH", n, cloud.dxXSPH);
     readField(runTime_, local, "n", n, cloud.n);
+    readOptionalField(runTime_, local, "colour", n, cloud.colour);
+    readOptionalField(runTime_, local, "gradColour", n, cloud.gradColour);
 
     IOdictionary state
     (

@@ -18,6 +18,33 @@ void reorderList(ListType& list, const Foam::labelList& newToOld)
     }
 }
 
+
+// Append other's entries to an optional array of n entries (empty, or n),
+// an empty side counting as zeros
+template<class ListType>
+void appendOptional
+(
+    ListType& list,
+    const Foam::label n,
+    const ListType& other,
+    const Foam::label nOther
+)
+{
+    if (list.empty() && other.empty())
+    {
+        return;
+    }
+    list.setSize(n, Foam::Zero);
+    if (other.empty())
+    {
+        list.setSize(n + nOther, Foam::Zero);
+    }
+    else
+    {
+        list.append(other);
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -26,6 +53,10 @@ void reorderList(ListType& list, const Foam::labelList& newToOld)
     OP(x); OP(U); OP(rho); OP(e); OP(mass); OP(dropId); OP(origId);            \
     OP(procId); OP(dUdt); OP(drhodt); OP(dedt); OP(dxXSPH); OP(p); OP(c);      \
     OP(n);
+
+// The arrays that are empty until a model uses them (sphParticles.H)
+#define SPH_FOR_OPTIONAL_ARRAYS(OP)                                            \
+    OP(colour); OP(gradColour);
 
 
 Foam::sphParticles Foam::sphParticles::cube
@@ -63,6 +94,7 @@ void Foam::sphParticles::setSize(const label n)
     dedt.setSize(n, Zero); dxXSPH.setSize(n, Zero); p.setSize(n, Zero);
     c.setSize(n, Zero);
     this->n.setSize(n, Zero);
+    colour.clear(); gradColour.clear();
 }
 
 
@@ -71,6 +103,9 @@ void Foam::sphParticles::reorder(const labelList& newToOld)
     #define SPH_REORDER(a) reorderList(a, newToOld)
     SPH_FOR_ALL_ARRAYS(SPH_REORDER)
     #undef SPH_REORDER
+    #define SPH_REORDER_OPTIONAL(a) if (a.size()) reorderList(a, newToOld)
+    SPH_FOR_OPTIONAL_ARRAYS(SPH_REORDER_OPTIONAL)
+    #undef SPH_REORDER_OPTIONAL
 }
 
 
@@ -92,6 +127,9 @@ void Foam::sphParticles::keep(const boolList& keepFlags)
 
 void Foam::sphParticles::append(const sphParticles& other)
 {
+    #define SPH_APPEND_OPTIONAL(a) appendOptional(a, size(), other.a, other.size())
+    SPH_FOR_OPTIONAL_ARRAYS(SPH_APPEND_OPTIONAL)
+    #undef SPH_APPEND_OPTIONAL
     #define SPH_APPEND(a) a.append(other.a)
     SPH_FOR_ALL_ARRAYS(SPH_APPEND)
     #undef SPH_APPEND
@@ -105,6 +143,9 @@ Foam::sphParticles Foam::sphParticles::subset(const labelUList& idx) const
         sub.a.setSize(idx.size());                                             \
         forAll(idx, k) { sub.a[k] = a[idx[k]]; }
     SPH_FOR_ALL_ARRAYS(SPH_SUBSET)
+    #define SPH_SUBSET_OPTIONAL(a) if (a.size()) { SPH_SUBSET(a); }
+    SPH_FOR_OPTIONAL_ARRAYS(SPH_SUBSET_OPTIONAL)
+    #undef SPH_SUBSET_OPTIONAL
     #undef SPH_SUBSET
     return sub;
 }
@@ -114,6 +155,7 @@ void Foam::sphParticles::write(Ostream& os) const
 {
     #define SPH_WRITE(a) os << a
     SPH_FOR_ALL_ARRAYS(SPH_WRITE)
+    SPH_FOR_OPTIONAL_ARRAYS(SPH_WRITE)
     #undef SPH_WRITE
 }
 
@@ -122,6 +164,7 @@ void Foam::sphParticles::read(Istream& is)
 {
     #define SPH_READ(a) is >> a
     SPH_FOR_ALL_ARRAYS(SPH_READ)
+    SPH_FOR_OPTIONAL_ARRAYS(SPH_READ)
     #undef SPH_READ
 }
 

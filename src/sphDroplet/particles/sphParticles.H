@@ -85,6 +85,14 @@ public:
         //- Number density sum_j W_ij [1/m^3]
         scalarField n;
 
+        //- Colour sum_j V_j W_ij and its gradient at the last rate
+        //  evaluation, for a surface force that lags its normals by one
+        //  step: empty until such a model sizes them (0 where not yet
+        //  evaluated); a cache that the const rate evaluation refreshes,
+        //  hence mutable
+        mutable scalarField colour;
+        mutable vectorField gradColour;
+
 
     // Member functions
 

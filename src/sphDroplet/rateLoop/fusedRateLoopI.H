@@ -9,7 +9,7 @@ struct alignas(64) Foam::fusedRateLoop::pairData
     scalar pTerm;     // p (continuity) or p/rho^2 (number density)
     scalar c;
     scalar m;
-    scalar mByRho;
+    scalar invRho;
 };
 
 
@@ -45,7 +45,7 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
         d.pTerm = Continuity ? p[j] : p[j]/sqr(rhoPred[j]);
         d.c = c[j];
         d.m = m[j];
-        d.mByRho = m[j]/rhoPred[j];
+        d.invRho = 1/rhoPred[j];
     }
     const pairData* __restrict__ pdp = pd.data();
 
@@ -100,19 +100,26 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
             const scalar vz = di.uz - dj.uz;
             const scalar vr = vx*rij.x() + vy*rij.y() + vz*rij.z();
 
-            // Pressure coefficient: eq. (11) or eq. (16)
+            // Pressure coefficient: eq. (11) or eq. (16); the divisions
+            // are the costly operations of a pair, so 1/rho is packed and
+            // 1/(r^2 + eta^2) taken once for the viscous terms
+            const scalar invRhoij = di.invRho*dj.invRho;
             scalar Pij =
                 Continuity
-              ? (di.pTerm + dj.pTerm)/(di.rho*dj.rho)
+              ? (di.pTerm + dj.pTerm)*invRhoij
               : di.pTerm + dj.pTerm;
+            const scalar invR2 =
+                (Viscous || twoMu > 0 || xiMu > 0) ? 1/(r2 + eta2) : 0;
+            const scalar invRhoBar =
+                (Viscous || XSPH) ? 2/(di.rho + dj.rho) : 0;
 
             // Monaghan's artificial viscosity, for approaching pairs
             if (Viscous && vr < 0)
             {
-                const scalar mu = h*vr/(r2 + eta2);
+                const scalar mu = h*vr*invR2;
                 Pij +=
                     (-alpha*0.5*(di.c + dj.c)*mu + beta*mu*mu)
-                   /(0.5*(di.rho + dj.rho));
+                   *invRhoBar;
             }
 
             const scalar coef = dj.m*Pij*F;
@@ -124,8 +131,7 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
             // Morris et al. (1997) laminar viscosity and its heat
             if (twoMu > 0)
             {
-                const scalar cv =
-                    dj.m*twoMu/(di.rho*dj.rho)*F*r2/(r2 + eta2);
+                const scalar cv = dj.m*twoMu*invRhoij*F*r2*invR2;
                 ax += cv*vx;
                 ay += cv*vy;
                 az += cv*vz;
@@ -136,8 +142,7 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
             // its heat
             if (xiMu > 0)
             {
-                const scalar cm =
-                    dj.m*xiMu/(di.rho*dj.rho)*vr/(r2 + eta2)*F;
+                const scalar cm = dj.m*xiMu*invRhoij*vr*invR2*F;
                 ax += cm*rij.x();
                 ay += cm*rij.y();
                 az += cm*rij.z();
@@ -146,12 +151,12 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
 
             if (Continuity)
             {
-                drho += dj.mByRho*F*vr;
+                drho += dj.m*dj.invRho*F*vr;
                 nsum += W;
             }
             if (XSPH)
             {
-                const scalar w = halfEps*2*dj.m/(di.rho + dj.rho)*W;
+                const scalar w = halfEps*dj.m*invRhoBar*W;
                 xx -= w*vx;
                 xy -= w*vy;
                 xz -= w*vz;

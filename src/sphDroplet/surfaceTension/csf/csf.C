@@ -17,12 +17,16 @@ Foam::surfaceTensions::csf::csf(const dictionary& dict)
     surfaceTension(dict),
     threshold_(dict.getOrDefault<scalar>("threshold", 0.1)),
     freeSurfaceFactor_(dict.getOrDefault<scalar>("freeSurfaceFactor", 2)),
-    depthCorrection_(dict.getOrDefault<bool>("depthCorrection", false))
+    depthCorrection_(dict.getOrDefault<bool>("depthCorrection", false)),
+    laggedNormals_(dict.getOrDefault<bool>("laggedNormals", true))
 {
     sphTools::checkKeywords
     (
         dict,
-        {"model", "sigma", "threshold", "freeSurfaceFactor", "depthCorrection"}
+        {
+            "model", "sigma", "threshold", "freeSurfaceFactor",
+            "depthCorrection", "laggedNormals"
+        }
     );
     sigma_ = readSigma(dict);
 }
@@ -44,7 +48,8 @@ const Foam::sphPairTerm* Foam::surfaceTensions::csf::pairTerm
         kernel,
         threshold_/kernel.h(),
         freeSurfaceFactor_*sigma_,
-        depthCorrection_
+        depthCorrection_,
+        laggedNormals_
     );
     return &term_;
 }

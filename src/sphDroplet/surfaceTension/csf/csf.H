@@ -21,7 +21,10 @@ Description
 
     The colour pass is a neighbour loop of its own; the curvature and the
     force are summed in the solver's rate loop (csfTerm), which evaluates
-    the kernel of each pair once for all its terms.
+    the kernel of each pair once for all its terms. With laggedNormals the
+    rate loop also sums the colour, and the force of a step takes the
+    normals of the step before: one neighbour pass less per step, at a
+    first-order lag of the normals (validation/README.md).
 
     kappa is the curvature of the colour's level set through the particle,
     which lies a depth d inside the surface: 2/(R - d) on a sphere, a bias
@@ -44,6 +47,7 @@ Description
                                     // is interior
             freeSurfaceFactor 2;    // optional
             depthCorrection false;  // optional: curvature at the surface
+            laggedNormals true;     // optional: the last step's normals
         }
     \endverbatim
 
@@ -74,6 +78,10 @@ class csf
     //- Carry the curvature from the particle's depth out to the surface
     bool depthCorrection_;
 
+    //- Normals of the last step, summed in its rate loop, instead of a
+    //  colour pass of their own
+    bool laggedNormals_;
+
     //- The curvature stage, summed in the rate loop
     mutable csfTerm term_;
 
@@ -99,7 +107,7 @@ public:
 
     virtual label nTermLoops() const
     {
-        return 1;
+        return laggedNormals_ ? 0 : 1;
     }
 
     virtual void addAcceleration

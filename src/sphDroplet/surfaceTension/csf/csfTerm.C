@@ -3,10 +3,13 @@
 
 Foam::csfTerm::csfTerm()
 :
+    c_(nullptr),
+    gradC_(nullptr),
     kernel_(nullptr),
     W0_(0),
     fSigma_(0),
-    depthCorrection_(false)
+    depthCorrection_(false),
+    lagged_(false)
 {}
 
 
@@ -18,13 +21,15 @@ void Foam::csfTerm::prepare
     const sphKernel& kernel,
     const scalar nMin,
     const scalar fSigma,
-    const bool depthCorrection
+    const bool depthCorrection,
+    const bool lagged
 )
 {
     kernel_ = &kernel;
     W0_ = kernel.Wtab(0);
     fSigma_ = fSigma;
     depthCorrection_ = depthCorrection;
+    lagged_ = lagged;
 
     const label n = cloud.size();
     scalarField V(n);
@@ -34,23 +39,33 @@ void Foam::csfTerm::prepare
         V[i] = cloud.mass[i]/rho[i];
     }
 
-    // Outward normals: minus the gradient of the colour c = sum_j V_j W_ij
-    sphTools::colourAndGradient(cloud.x, V, neighbours, kernel, c_, nrm_);
+    // Outward normals: minus the gradient of the colour c = sum_j V_j W_ij,
+    // of the present positions unless the cache holds the last step's (a
+    // summed colour is at least V_i W(0) > 0)
+    scalarField& c = cloud.colour;
+    vectorField& gradC = cloud.gradColour;
+    if (!lagged || c.size() != n || !n || min(c) <= 0)
+    {
+        sphTools::colourAndGradient(cloud.x, V, neighbours, kernel, c, gradC);
+    }
+    c_ = c.data();
+    gradC_ = gradC.data();
+
     nd_.resize(n);
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        nrm_[i] = -nrm_[i];
-        const scalar m = mag(nrm_[i]);
+        const vector nrm(-gradC[i]);
+        const scalar m = mag(nrm);
         normalData& d = nd_[i];
         if (m > nMin)
         {
-            const vector nHat(nrm_[i]/m);
+            const vector nHat(nrm/m);
             d = normalData{nHat.x(), nHat.y(), nHat.z(), V[i]};
         }
         else
         {
-            d = normalData{0, 0, 0, 0};
+            d = normalData{0, 0, 0, -V[i]};
         }
     }
 }

@@ -8,18 +8,25 @@ Description
     The curvature stage of Foam::surfaceTensions::csf as a term of a gather
     loop, so that it is summed in the rate loop with the kernel value and
     gradient that loop evaluates anyway, instead of a neighbour pass of its
-    own. prepare() takes the colour pass (c, n = -grad c, nHat); per pair
-    the term adds, between particles with a valid normal,
+    own. prepare() takes the colour c and the normal n = -grad c of the
+    cloud's cache (sphParticles::colour, gradColour); per pair the term
+    adds, between particles with a valid normal,
 
         divN_i += V_j F_ij (nHat_j - nHat_i).r_ij,   wSum_i += V_j W_ij,
 
     and at the end of particle i it adds - f sigma kappa_i n_i/rho_i to
     dUdt_i with kappa_i = divN_i/wSum_i (carried to the surface with
-    depthCorrection). The sums are those of the separate pass in the same
-    order, so the result is the same bit for bit.
+    depthCorrection).
+
+    With current normals, prepare() first runs the colour pass at the
+    present positions, and the result is that of the separate passes bit
+    for bit. With lagged normals the loop also sums the colour and its
+    gradient of each particle (the same sums, in the same order, as the
+    colour pass) into the cache, and the next evaluation takes its normals
+    from there: the surface force lags the positions by one step, and the
+    colour pass is run only where the cache is empty (the first step).
 
     A term of the fused rate loop (Foam::sphPairTerm).
-
 SourceFiles
     csfTerm.C
 
@@ -41,8 +48,8 @@ class csfTerm
 :
     public sphPairTermOf<csfTerm>
 {
-    //- What the term needs of particle j: its unit normal and volume (0
-    //  without a valid normal)
+    //- What the term needs of particle j: its unit normal and volume, the
+    //  volume negative (and the normal 0) without a valid normal
     struct alignas(32) normalData
     {
         scalar nx, ny, nz, V;
@@ -50,14 +57,17 @@ class csfTerm
 
     std::vector<normalData> nd_;
 
-    //- Colour and (outward) normal of each particle
-    scalarField c_;
-    vectorField nrm_;
+    //- The colour and its gradient that the force uses; with lagged
+    //  normals the loop writes the present ones over them, particle by
+    //  particle after its force
+    scalar* c_;
+    vector* gradC_;
 
     const sphKernel* kernel_;
     scalar W0_;
     scalar fSigma_;
     bool depthCorrection_;
+    bool lagged_;
 
 public:
 
@@ -66,12 +76,14 @@ public:
         scalar nx, ny, nz;
         bool valid;
         scalar divN, wSum;
+        scalar c, gx, gy, gz;
     };
 
     csfTerm();
 
-    //- The colour pass of the cloud with densities rho: normals and their
-    //  validity (|n| > nMin), for the factor f sigma
+    //- The normals of the cloud with densities rho and their validity
+    //  (|n| > nMin), for the factor f sigma: from the colour pass, or with
+    //  lagged normals from the cloud's cache where it holds a colour
     void prepare
     (
         const sphParticles& cloud,
@@ -80,14 +92,19 @@ public:
         const sphKernel& kernel,
         const scalar nMin,
         const scalar fSigma,
-        const bool depthCorrection
+        const bool depthCorrection,
+        const bool lagged
     );
 
     accumulator begin(const label i) const
     {
         const normalData& d = nd_[i];
         const bool valid = d.V > 0;
-        return accumulator{d.nx, d.ny, d.nz, valid, 0, valid ? d.V*W0_ : 0};
+        return accumulator
+        {
+            d.nx, d.ny, d.nz, valid, 0, valid ? d.V*W0_ : 0,
+            std::abs(d.V)*W0_, 0, 0, 0
+        };
     }
 
     inline void add
@@ -99,17 +116,26 @@ public:
         const vector& rij
     ) const
     {
-        if (!a.valid) return;
         const normalData& d = nd_[j];
-        if (d.V > 0)
+        if (lagged_)
         {
-            a.divN += d.V*F
+            const scalar V = std::abs(d.V);
+            a.c += V*W;
+            a.gx += V*F*rij.x();
+            a.gy += V*F*rij.y();
+            a.gz += V*F*rij.z();
+        }
+        if (a.valid)
+        {
+            // Without a branch on j: an invalid neighbour adds zeros
+            const scalar V = max(d.V, scalar(0));
+            a.divN += V*F
                *(
                     (d.nx - a.nx)*rij.x()
                   + (d.ny - a.ny)*rij.y()
                   + (d.nz - a.nz)*rij.z()
                 );
-            a.wSum += d.V*W;
+            a.wSum += V*W;
         }
     }
 
@@ -128,7 +154,12 @@ public:
             {
                 kappa = surfaceCurvature(kappa, c_[i], *kernel_);
             }
-            dUdt -= fSigma_*kappa/rho*nrm_[i];
+            dUdt += fSigma_*kappa/rho*gradC_[i];
+        }
+        if (lagged_)
+        {
+            c_[i] = a.c;
+            gradC_[i] = vector(a.gx, a.gy, a.gz);
         }
     }
 
