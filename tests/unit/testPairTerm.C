@@ -156,13 +156,13 @@ TEST(pairTerm, pairwiseForceIsATermOfTheLoop)
     sph.start();
     const fusedRateLoop::coefficients k{true, 0.1, 0.1, 0, 0, 0.5};
     sphParticles bare(sph.cloud());
-    fusedRateLoop(bare, bare.U, bare.rho, sph.neighbours(), sph.kernel(), k)
+    fusedRateLoop(bare, 0, bare.rho, sph.neighbours(), sph.kernel(), k)
         .run(noPairTerm());
     sphParticles full(sph.cloud());
     const surfaceTension& model = sph.surfaceTensionModel();
     model.pairTerm(full, full.rho, sph.neighbours(), sph.kernel())->runIn
     (
-        fusedRateLoop(full, full.U, full.rho, sph.neighbours(), sph.kernel(), k)
+        fusedRateLoop(full, 0, full.rho, sph.neighbours(), sph.kernel(), k)
     );
 
     vectorField a(full.size(), Zero);

@@ -49,7 +49,7 @@ private:
     struct pairData;
 
     sphParticles& cloud_;
-    const vectorField& U_;
+    const scalar halfDt_;
     const scalarField& rho_;
     const cellLinkedList& neighbours_;
     const sphKernel& kernel_;
@@ -61,11 +61,13 @@ private:
 public:
 
     //- The loop over the cloud, sorted by the neighbour list, with the
-    //  predicted velocity U and density rho; p and c of the cloud are set
+    //  velocity predicted half a step ahead, U + halfDt dUdt (of the
+    //  cloud's last rates), and the predicted density rho; p and c of the
+    //  cloud are set
     fusedRateLoop
     (
         sphParticles& cloud,
-        const vectorField& U,
+        const scalar halfDt,
         const scalarField& rho,
         const cellLinkedList& neighbours,
         const sphKernel& kernel,
@@ -73,7 +75,7 @@ public:
     )
     :
         cloud_(cloud),
-        U_(U),
+        halfDt_(halfDt),
         rho_(rho),
         neighbours_(neighbours),
         kernel_(kernel),

@@ -26,7 +26,9 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
     const scalar twoMuMorris = coeffs_.twoMuMorris;
     const scalar xiMu = coeffs_.xiMu;
     const scalar W0 = kernel.Wtab(0);
-    const vectorField& Upred = U_;
+    const vectorField& U = cloud_.U;
+    const vectorField& dUdtOld = cloud_.dUdt;
+    const scalar halfDt = halfDt_;
     const scalarField& rhoPred = rho_;
 
     const scalarField& p = cloud_.p;
@@ -38,9 +40,9 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
     for (label j = 0; j < n; ++j)
     {
         pairData& d = pd[j];
-        d.ux = Upred[j].x();
-        d.uy = Upred[j].y();
-        d.uz = Upred[j].z();
+        d.ux = U[j].x() + halfDt*dUdtOld[j].x();
+        d.uy = U[j].y() + halfDt*dUdtOld[j].y();
+        d.uz = U[j].z() + halfDt*dUdtOld[j].z();
         d.rho = rhoPred[j];
         d.pTerm = Continuity ? p[j] : p[j]/sqr(rhoPred[j]);
         d.c = c[j];

@@ -147,15 +147,11 @@ private:
         //  warn when the liquid is too soft for its calibration
         void reportPressureOffset();
 
-        //- Rates from the given velocity, density and energy at the
-        //  current positions; for numberDensity rhoPred is replaced by the
-        //  summation m n
-        void evaluateRates
-        (
-            const vectorField& Upred,
-            scalarField& rhoPred,
-            const scalarField& ePred
-        );
+        //- Rates at the current positions from the state predicted half
+        //  a step ahead, f + halfDt df/dt (each term formed where it is
+        //  used, so that no predicted copy of the cloud is held); the
+        //  predicted density, or for numberDensity the summation m n
+        tmp<scalarField> evaluateRates(const scalar halfDt);
 
         //- Rates of the current state (the number-density form also
         //  updates rho)

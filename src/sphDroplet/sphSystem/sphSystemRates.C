@@ -4,11 +4,9 @@
 #include "sphSystem.H"
 #include "sphPairTerm.H"
 
-void Foam::sphSystem::evaluateRates
+Foam::tmp<Foam::scalarField> Foam::sphSystem::evaluateRates
 (
-    const vectorField& Upred,
-    scalarField& rhoPred,
-    const scalarField& ePred
+    const scalar halfDt
 )
 {
     const label n = cloud_.size();
@@ -20,9 +18,21 @@ void Foam::sphSystem::evaluateRates
     const vectorField& x = cloud_.x;
     const scalarField& m = cloud_.mass;
 
-    // Number-density form (eqs. 6-7): rho = m n by summation
-    if (!continuity)
+    tmp<scalarField> tRhoPred(new scalarField(n));
+    scalarField& rhoPred = tRhoPred.ref();
+    if (continuity)
     {
+        const scalarField& rho = cloud_.rho;
+        const scalarField& drhodt = cloud_.drhodt;
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            rhoPred[i] = rho[i] + halfDt*drhodt[i];
+        }
+    }
+    else
+    {
+        // Number-density form (eqs. 6-7): rho = m n by summation
         scalarField& nd = cloud_.n;
         nd = W0;
         neighbours_.forEachNeighbour
@@ -41,11 +51,14 @@ void Foam::sphSystem::evaluateRates
     reportPressureOffset();
     scalarField& p = cloud_.p;
     scalarField& c = cloud_.c;
+    const scalarField& e = cloud_.e;
+    const scalarField& dedt = cloud_.dedt;
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        p[i] = eosPressure(rhoPred[i], ePred[i]);
-        c[i] = eos_->c(rhoPred[i], ePred[i]);
+        const scalar ePred = e[i] + halfDt*dedt[i];
+        p[i] = eosPressure(rhoPred[i], ePred);
+        c[i] = eos_->c(rhoPred[i], ePred);
     }
 
     // The surface-tension model's term joins the pair loop; a model without
@@ -53,7 +66,7 @@ void Foam::sphSystem::evaluateRates
     const fusedRateLoop loop
     (
         cloud_,
-        Upred,
+        halfDt,
         rhoPred,
         neighbours_,
         kernel,
@@ -96,15 +109,13 @@ void Foam::sphSystem::evaluateRates
     {
         cloud_.dedt = Zero;
     }
+    return tRhoPred;
 }
 
 
 void Foam::sphSystem::computeCurrentRates()
 {
-    scalarField rho(cloud_.rho);
-    const vectorField U(cloud_.U);
-    const scalarField e(cloud_.e);
-    evaluateRates(U, rho, e);
+    const tmp<scalarField> rho(evaluateRates(0));
     if (treatment_ == densityTreatment::numberDensity)
     {
         cloud_.rho = rho;

@@ -61,34 +61,11 @@ void Foam::sphSystem::searchNeighbours()
 
 void Foam::sphSystem::computeRates(const scalar halfDt)
 {
-    const bool continuity = (treatment_ == densityTreatment::continuity);
-
-    // Predicted end-of-step state for the new rates
-    const label n = cloud_.size();
-    vectorField Upred(n);
-    scalarField ePred(n), rhoPred(n);
-    {
-        const vectorField& U = cloud_.U;
-        const scalarField& rho = cloud_.rho;
-        const scalarField& e = cloud_.e;
-        const vectorField& dUdt = cloud_.dUdt;
-        const scalarField& drhodt = cloud_.drhodt;
-        const scalarField& dedt = cloud_.dedt;
-
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            Upred[i] = U[i] + halfDt*dUdt[i];
-            ePred[i] = e[i] + halfDt*dedt[i];
-            rhoPred[i] = continuity ? rho[i] + halfDt*drhodt[i] : rho[i];
-        }
-    }
-
-    evaluateRates(Upred, rhoPred, ePred);
+    const tmp<scalarField> rhoPred(evaluateRates(halfDt));
 
     // The number-density form's summation density is that of the end of
     // the step (the kicks leave its rho alone)
-    if (!continuity)
+    if (treatment_ != densityTreatment::continuity)
     {
         cloud_.rho = rhoPred;
     }
