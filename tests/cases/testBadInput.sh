@@ -85,6 +85,7 @@ badCase missingEquationOfState $S equationOfState -- -entry equationOfState -rem
 badCase unknownKeyMieGruneisen $S A4 -- -entry equationOfState/A4 -set 1e9
 badCase unknownKeyTait $S B1 -- -entry equationOfState -set "{ model Tait; rho0 1000; c0 20; gamma 7; B1 1e5; }"
 badCase misspeltKeyTait $S gamma -- -entry equationOfState -set "{ model Tait; rho0 1000; c0 20; gama 7; }"
+badCase positivePMinTait $S pMin -- -entry equationOfState -set "{ model Tait; rho0 1000; c0 20; gamma 7; pMin 100; }"
 badCase unknownKeyReinit $S intervall -- -entry densityReinitialisation/intervall -set 10
 badCase unknownKeyXSPH $S eps -- -entry XSPH/eps -set 0.5
 badCase unknownKeyArtificialViscosity $S gamma -- -entry artificialViscosity/gamma -set 1

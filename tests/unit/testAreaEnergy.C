@@ -215,6 +215,43 @@ TEST(areaEnergy, noForceOrEnergyInsideALattice)
 }
 
 
+TEST(areaEnergy, summationCalibrationGivesSigmaPerFaceArea)
+{
+    // As above with the summation density's volumes 1/n (numberDensity):
+    // the calibration on them gives the faces sigma per unit area
+    const scalar sigma = 0.0728;
+    scalarList E(3);
+    const labelList sides({12, 16, 20});
+    forAll(sides, k)
+    {
+        autoPtr<sphKernel> kernel(makeKernel());
+        cellLinkedList neighbours(kernel->rSupport());
+        sphParticles cloud(sphParticles::cube(sides[k], dx, 1000));
+        labelList newToOld;
+        neighbours.build(cloud.x, newToOld);
+        cloud.reorder(newToOld);
+        scalarField n(cloud.size(), kernel->Wtab(0));
+        neighbours.forEachNeighbour
+        (
+            cloud.x, kernel->rSupport2(),
+            [&](const label i, const label, const vector&, const scalar r2)
+            {
+                n[i] += kernel->Wtab(r2);
+            }
+        );
+        cloud.rho = cloud.mass*n;
+        autoPtr<surfaceTension> model(makeModel(sigma));
+        model->setNumberDensity(true);
+        model->prepare(cloud, cloud.rho, kernel());
+        E[k] = model->surfaceEnergy(cloud, neighbours, kernel());
+    }
+    const scalar n0 = 12, n1 = 16, n2 = 20;
+    const scalar a =
+        ((E[2] - E[1])/(n2 - n1) - (E[1] - E[0])/(n1 - n0))/(n2 - n0);
+    EXPECT_NEAR(a, 6*sigma*sqr(dx), 1e-5*sigma*sqr(dx));
+}
+
+
 TEST(areaEnergy, energyIsUnchangedByADilation)
 {
     // A ball of the lattice and the same ball spread by 2%: the area
@@ -253,4 +290,92 @@ TEST(areaEnergy, latticeBallEnergyIsSigmaTimesItsArea)
     const scalar R = std::cbrt(3*b.cloud.size()/(4*constant::mathematical::pi))*dx;
     const scalar ratio = b.energy()/(0.0728*4*constant::mathematical::pi*sqr(R));
     EXPECT_NEAR(ratio, 1, 0.1);
+}
+
+
+TEST(areaEnergy, summationDensityWithClippedTaitIsThePotentialsGradient)
+{
+    // Summation density (rho_i = m_i n_i(x), V_i = 1/n_i) and Tait without
+    // tension (pMin 0): the rates derive from the potential
+    // U(x) = sum_i m_i e(rho_i(x)) + E(x). Along the motion of a jittered
+    // ball, the internal power is dU_int/dt and the kinetic power -dU/dt
+    autoPtr<sphKernel> kernel(makeKernel());
+    cellLinkedList unused(kernel->rSupport());
+    sphParticles cloud(jitteredBall(4.5, 0.3, unused));
+    Random rnd(7);
+    forAll(cloud.x, i)
+    {
+        cloud.U[i] = rnd.sample01<vector>() - vector::uniform(0.5);
+    }
+    sphSystem sph
+    (
+        sphTest::dictFromString
+        (
+            "kernel cubicBSpline; hByDx 1.3; densityTreatment numberDensity;"
+            " densityReinitialisation { model none; interval 0; }"
+            " XSPH { epsilon 0; } viscosity { model none; }"
+            " internalEnergy true;"
+            " equationOfState { model Tait; rho0 1000; c0 20; gamma 7; pMin 0; }"
+            " surfaceTension { model areaEnergy; sigma 0.0728; }"
+        ),
+        std::move(cloud),
+        dx,
+        boundBox(point::uniform(-1), point::uniform(1))
+    );
+    sph.start();
+    const sphParticles& c = sph.cloud();
+    const sphTest::rateSums r(sphTest::sumRates(c));
+    label nTension = 0, nCompressed = 0;
+    forAll(c.rho, i)
+    {
+        (c.rho[i] < 1000 ? nTension : nCompressed) += 1;
+    }
+    ASSERT_GT(nTension, 0);
+    ASSERT_GT(nCompressed, 0);
+
+    // Tait's e(rho) clipped at p = 0: constant below rho0
+    const scalar B = 1000*sqr(20.0)/7;
+    auto eClipped = [&](const scalar rho)
+    {
+        return
+            rho < 1000 ? 0
+          : B/1000*((std::pow(rho/1000, 6) - 1)/6 + 1000/rho - 1);
+    };
+    const scalar eps = 1e-7*dx;
+    scalar Uint[2], E[2];
+    for (const label side : {0, 1})
+    {
+        sphParticles moved(c);
+        moved.x += (side ? eps : -eps)*c.U;
+        // (the analytic kernel: the table's W is not differentiable)
+        scalarField n(moved.size(), sph.kernel().W(0));
+        sph.neighbours().forEachNeighbour
+        (
+            moved.x, sph.kernel().rSupport2(),
+            [&](const label i, const label, const vector&, const scalar r2)
+            {
+                n[i] += sph.kernel().W(std::sqrt(r2));
+            }
+        );
+        moved.rho = moved.mass*n;
+        Uint[side] = 0;
+        forAll(moved.rho, i)
+        {
+            Uint[side] += moved.mass[i]*eClipped(moved.rho[i]);
+        }
+        E[side] = sph.surfaceTensionModel().surfaceEnergy
+        (
+            moved, sph.neighbours(), sph.kernel()
+        );
+    }
+    const scalar dUintdt = (Uint[1] - Uint[0])/(2*eps);
+    const scalar dEdt = (E[1] - E[0])/(2*eps);
+    ASSERT_GT(mag(dEdt), 0);
+    ASSERT_GT(mag(dUintdt), 0);
+    EXPECT_LT(mag(r.internalPower - dUintdt), 1e-6*mag(dUintdt));
+    EXPECT_LT
+    (
+        mag(r.kineticPower + dUintdt + dEdt),
+        1e-6*(r.powerScale + mag(dEdt))
+    );
 }

@@ -80,3 +80,99 @@ TEST(Tait, handValues)
     // c = c0 (rho/rho0)^3 for gamma = 7
     EXPECT_NEAR(eos->c(1010, 0), 10.30301, 1e-9);
 }
+
+
+namespace
+{
+
+autoPtr<equationOfState> tait(const std::string& extra = "")
+{
+    return equationOfState::New
+    (
+        sphTest::dictFromString("model Tait; rho0 1000; c0 10; gamma 7;" + extra)
+    );
+}
+
+//- int_a^b p/rho^2 drho by Simpson's rule (n intervals): the change of the
+//  internal energy that de/dt = (p/rho^2) drho/dt gives
+scalar simpson
+(
+    const equationOfState& eos,
+    const scalar a,
+    const scalar b,
+    const label n
+)
+{
+    const scalar h = (b - a)/n;
+    scalar s = 0;
+    for (label k = 0; k <= n; ++k)
+    {
+        const scalar r = a + k*h;
+        const scalar w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+        s += w*eos.p(r, 0)/sqr(r);
+    }
+    return s*h/3;
+}
+
+} // End anonymous namespace
+
+
+TEST(Tait, pMinClipsTheTensionOnly)
+{
+    autoPtr<equationOfState> plain(tait());
+    autoPtr<equationOfState> clipped(tait(" pMin -500;"));
+    // Tait gives -970.5 Pa at 990 and -492.6 Pa at 995 kg/m^3
+    EXPECT_EQ(clipped->p(990, 0), -500);
+    EXPECT_GT(plain->p(995, 0), -500);
+    EXPECT_EQ(clipped->p(995, 0), plain->p(995, 0));
+    EXPECT_EQ(clipped->p(1010, 0), plain->p(1010, 0));
+    EXPECT_EQ(clipped->c(990, 0), plain->c(990, 0));
+    // pMin 0: no tension at all, the rest state unchanged
+    autoPtr<equationOfState> noTension(tait(" pMin 0;"));
+    EXPECT_EQ(noTension->p(990, 0), 0);
+    EXPECT_EQ(noTension->p(1000, 0), 0);
+    EXPECT_EQ(noTension->p(1010, 0), plain->p(1010, 0));
+}
+
+
+TEST(Tait, clippedInternalEnergyIsTheIntegralOfPOverRhoSquared)
+{
+    // Tait: e(rho) = B/rho0 [((rho/rho0)^(gamma-1) - 1)/(gamma-1)
+    // + rho0/rho - 1]; below rhoc = rho0 (1 + pMin/B)^(1/gamma), where
+    // the clip acts, e goes on as e(rhoc) + pMin (1/rhoc - 1/rho)
+    const scalar rho0 = 1000, gamma = 7, B = rho0*100/gamma;
+    auto eTait = [&](const scalar rho)
+    {
+        return B/rho0*((std::pow(rho/rho0, gamma - 1) - 1)/(gamma - 1) + rho0/rho - 1);
+    };
+    for (const scalar pMin : {-500.0, 0.0})
+    {
+        autoPtr<equationOfState> eos(tait(" pMin " + std::to_string(pMin) + ";"));
+        const scalar rhoc = rho0*std::pow(1 + pMin/B, 1/gamma);
+        for (const scalar rho : {960.0, 985.0, 1000.0, 1020.0})
+        {
+            scalar e = eTait(rho);
+            scalar eNum = simpson(eos(), rho0, rho, 2000);
+            if (rho < rhoc)
+            {
+                // Either side of the kink at rhoc
+                e = eTait(rhoc) + pMin*(1/rhoc - 1/rho);
+                eNum =
+                    simpson(eos(), rho0, rhoc, 2000)
+                  + simpson(eos(), rhoc, rho, 2000);
+            }
+            EXPECT_NEAR(eNum, e, 1e-9*B/rho0) << pMin << ' ' << rho;
+        }
+    }
+    // pMin 0: a density deficit stores no energy
+    EXPECT_EQ(simpson(tait(" pMin 0;")(), 1000, 970, 100), 0);
+}
+
+
+TEST(Tait, pMinMustBeFiniteAndNotPositive)
+{
+    for (const std::string bad : {"10", "1e-3"})
+    {
+        sphTest::expectIOError([&]{ tait(" pMin " + bad + ";"); }, {"pMin"});
+    }
+}

@@ -63,6 +63,11 @@ Foam::sphSystem::sphSystem
         }
     );
 
+    surfaceTension_->setNumberDensity
+    (
+        treatment_ == densityTreatment::numberDensity
+    );
+
     const dictionary& xsphDict = sphDict.subDict("XSPH");
     sphTools::checkKeywords(xsphDict, {"epsilon"});
     xsphEpsilon_ = xsphDict.get<scalar>("epsilon");

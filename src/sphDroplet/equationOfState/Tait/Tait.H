@@ -11,6 +11,9 @@ Description
         p = rho0 c0^2/gamma ((rho/rho0)^gamma - 1)
         c = c0 (rho/rho0)^((gamma - 1)/2)
 
+    With the optional entry pMin (<= 0, in Pa) the pressure is clipped,
+    p = max(p, pMin): pMin 0 carries no tension. The sound speed is Tait's.
+
     \verbatim
         equationOfState
         {
@@ -18,6 +21,7 @@ Description
             rho0    998;    // [kg/m^3]
             c0      50;     // [m/s], >= 10 times the largest speed
             gamma   7;
+            pMin    0;      // optional [Pa], <= 0: default no clipping
         }
     \endverbatim
 
@@ -38,6 +42,10 @@ class Tait
     public equationOfState
 {
     scalar c0_, gamma_, B_;
+
+    //- Lowest pressure [Pa] (entry pMin), and whether it was given
+    bool clip_;
+    scalar pMin_;
 
 public:
 

@@ -81,14 +81,34 @@ Foam::scalar Foam::surfaceTensions::areaEnergy::latticeArea
 (
     const sphKernel& kernel,
     const scalar dx,
-    const scalar delta
+    const scalar delta,
+    const bool summation
 )
 {
-    // Layer a >= 0 lies at depth a dx and sees the sites n with n_x <= a;
-    // the volumes are dx^3, so the layers deeper than the support have g = 0
+    // Layer a >= 0 lies at depth a dx and sees the sites n with n_x <= a,
+    // of layer a - n_x; the layers deeper than the support have g = 0
     const label nMax = label(std::ceil(kernel.rSupport()/dx));
     const scalar rS = kernel.rSupport();
-    const scalar V = pow3(dx);
+
+    // The volumes: dx^3, or the summation density's 1/n of each layer
+    scalarList V(2*nMax + 1, pow3(dx));
+    if (summation)
+    {
+        forAll(V, b)
+        {
+            scalar n = kernel.W(0);
+            forLatticeNeighbours
+            (
+                b, nMax, dx, rS,
+                [&](label, scalar r)
+                {
+                    n += kernel.W(r);
+                }
+            );
+            V[b] = 1/n;
+        }
+    }
+
     scalar area = 0;
     for (label a = 0; a <= nMax; ++a)
     {
@@ -99,10 +119,10 @@ Foam::scalar Foam::surfaceTensions::areaEnergy::latticeArea
             a, nMax, dx, rS,
             [&](label nx, scalar r)
             {
-                g += V*kernel.dWdr(r)/r*(-nx*dx);
+                g += V[a - nx]*kernel.dWdr(r)/r*(-nx*dx);
             }
         );
-        area += V*phi(mag(g), delta);
+        area += V[a]*phi(mag(g), delta);
     }
     return area/sqr(dx);
 }
@@ -114,11 +134,12 @@ void Foam::surfaceTensions::areaEnergy::calibrate
     const sphKernel& kernel
 ) const
 {
-    factor_ = 1/latticeArea(kernel, dx, threshold_/kernel.h());
+    factor_ = 1/latticeArea(kernel, dx, threshold_/kernel.h(), numberDensity_);
     rCore_ = coreRadius_*dx;
     epsCore_ = coreStrength_*sigma_*sqr(dx);
     Info<< "areaEnergy: area factor f = " << factor_ << " from the cubic"
-        << " lattice of dx = " << dx << " m" << endl;
+        << " lattice of dx = " << dx << " m"
+        << (numberDensity_ ? ", with its summation volumes 1/n" : "") << endl;
 }
 
 
@@ -188,9 +209,11 @@ void Foam::surfaceTensions::areaEnergy::addAcceleration
 
     // - dE/dx at fixed V, and P through the pressure gradient of the
     // continuity form with the solver's kernel, so that its work is the
-    // change of E through V
+    // change of E through V; with the summation density V = 1/n(x), and
+    // the chain rule through n gives the number-density form
     const scalarField& m = cloud.mass;
     const scalar rc = rCore_;
+    const bool nd = numberDensity_;
     neighbours.forEachNeighbour
     (
         cloud.x, r2S,
@@ -206,9 +229,13 @@ void Foam::surfaceTensions::areaEnergy::addAcceleration
             {
                 dUdt[k] += (3*epsCore_*sqr(1 - r/rc)/(rc*r*m[k]))*rkj;
             }
+            const scalar cP =
+                nd
+              ? (sqr(s.V[k])*P[k] + sqr(s.V[j])*P[j])/m[k]
+              : m[j]*(P[k] + P[j])/(rho[k]*rho[j]);
             dUdt[k] -=
                 (sf*s.V[k]*s.V[j]/m[k])*(F*dq + (G*(rkj & dq))*rkj)
-              + (m[j]*(P[k] + P[j])/(rho[k]*rho[j])*Ft)*rkj;
+              + (cP*Ft)*rkj;
         }
     );
 }

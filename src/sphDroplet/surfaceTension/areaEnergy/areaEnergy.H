@@ -29,14 +29,20 @@ Description
     pressure P_k = - dE/dV_k = - sigma f (phi_k - sum_j V_j F_kj q_j.r_kj):
     its work is minus the change of E through the continuity equation's
     densities, so kinetic + internal + E is the conserved total of the
-    semi-discrete system (E is reported as the surface energy). E is
+    semi-discrete system (E is reported as the surface energy). With
+    densityTreatment numberDensity, V = m/rho = 1/n(x) follows the positions
+    and P acts through the number-density form instead,
+        m_k a_k += - sum_j (V_k^2 P_k + V_j^2 P_j) grad_k W_kj,
+    which is - sum_i dE/dV_i dV_i/dx_k: the force is then -dE/dx. E is
     invariant under translation and rotation: linear and angular momentum
     are conserved. A density re-initialisation changes V, and so E, at
     the steps where it acts.
 
     Calibration: f makes E/A = sigma on the simple cubic lattice of the
     set-up spacing filled below a lattice plane (so splitting the lattice
-    costs 2 sigma per unit area).
+    costs 2 sigma per unit area), with V = dx^3, or with numberDensity the
+    volumes 1/n of its layers (n dx^3 = 0.77 in the outer layer with the
+    cubic B-spline at h/dx 1.3).
 
     The discrete area falls when particles gather in pairs (a coarser
     sampling of the same surface), so the conserved dynamics turns surface
@@ -123,12 +129,14 @@ public:
     }
 
     //- sum_a V_a phi(|g_a|)/dx^2 over the layers of a half-space cubic
-    //  lattice of spacing dx (the area per unit plane area before f)
+    //  lattice of spacing dx (the area per unit plane area before f), with
+    //  V = dx^3 or (summation) the layers' 1/n
     static scalar latticeArea
     (
         const sphKernel& kernel,
         const scalar dx,
-        const scalar delta
+        const scalar delta,
+        const bool summation = false
     );
 
     //- The calibration factor f

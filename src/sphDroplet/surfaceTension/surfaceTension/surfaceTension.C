@@ -14,7 +14,8 @@ Foam::surfaceTension::surfaceTension(const dictionary& dict)
 :
     sigma_(dict.getOrDefault<scalar>("sigma", 0)),
     spacing_(0),
-    calibrated_(false)
+    calibrated_(false),
+    numberDensity_(false)
 {
     if (sigma_ < 0)
     {

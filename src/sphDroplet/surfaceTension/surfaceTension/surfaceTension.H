@@ -60,6 +60,10 @@ protected:
     //- Calibrated (once, at the first call)
     mutable bool calibrated_;
 
+    //- The solver's densities are the summation m n (densityTreatment
+    //  numberDensity), not those of the continuity equation
+    bool numberDensity_;
+
     //- Calibrate for the spacing dx: a model that calibrates overrides it
     virtual void calibrate(const scalar dx, const sphKernel& kernel) const
     {}
@@ -99,6 +103,13 @@ public:
     scalar sigma() const
     {
         return sigma_;
+    }
+
+    //- Tell the model that the densities are the summation m n, so that
+    //  a force through the densities takes the number-density form
+    void setNumberDensity(const bool numberDensity)
+    {
+        numberDensity_ = numberDensity;
     }
 
     //- Prepare for the rates of the cloud: calibrate (once) on the set-up
