@@ -30,10 +30,13 @@ echo "  $tutorial, $nParticles particles per drop to $endTime s: regime $regime,
 mu=$(value laminarViscosity)
 if [ "$mu" != 0 ]
 then
-    $PYTHON -c "import sys; Oh, OhL, r, m, mL = map(float, sys.argv[1:]);
-assert OhL > 0 and abs(Oh/OhL - r) < 2e-5*r and abs(r - m/mL) < 2e-5*r, (Oh, OhL, r)" \
+    # (Both Oh are -1, undefined, where the case has no surface tension
+    # and its Laplace pressure is the round-off of zero)
+    $PYTHON -c "import sys; Oh, OhL, r, m, mL, s = map(float, sys.argv[1:]);
+assert abs(r - m/mL) < 2e-5*r, (r, m, mL)
+assert (s == 0 and Oh == OhL == -1) or (OhL > 0 and abs(Oh/OhL - r) < 2e-5*r), (Oh, OhL, r)" \
         "$(value ohnesorgeNumber)" "$(value ohnesorgeNumberLaminar)" \
-        "$(value viscosityRatio)" "$(value viscosity)" "$mu" \
+        "$(value viscosityRatio)" "$(value viscosity)" "$mu" "$(value sigma)" \
         || fail "$tutorial: ohnesorgeNumberLaminar or viscosityRatio"
     echo "  Oh $(value ohnesorgeNumber) effective, $(value ohnesorgeNumberLaminar) of the liquid (viscosity x$(value viscosityRatio))"
 fi

@@ -2,7 +2,6 @@
 #include "Pstream.H"
 #include "sphDictionaryCheck.H"
 #include "Switch.H"
-#include <malloc.h>
 
 const Foam::Enum<Foam::sphSystem::densityTreatment>
 Foam::sphSystem::densityTreatmentNames
@@ -47,11 +46,6 @@ Foam::sphSystem::sphSystem
     lastLoopPairs_(0),
     offsetReported_(false)
 {
-    // Arrays above 1 MB from mmap, so that a freed one goes back to the
-    // system: the per-step reorders of the cloud otherwise fragment the heap
-    // and the peak resident set grows with them (README, Performance)
-    mallopt(M_MMAP_THRESHOLD, 1 << 20);
-
     sphTools::checkKeywords
     (
         sphDict,
