@@ -187,68 +187,74 @@ TEST(areaEnergy, conservesLinearAndAngularMomentum)
 }
 
 
+namespace
+{
+
+//- The coefficient a of E(n) = a n^2 + b n + c for lattice cubes of n^3
+//  particles (exact for n beyond the support): the faces' energy over
+//  their area, 6 sigma dx^2; with summation, the volumes 1/n of the
+//  summation density (numberDensity)
+scalar faceEnergyCoefficient(const scalar sigma, const bool summation)
+{
+    scalarList E(3);
+    const labelList sides({12, 16, 20});
+    forAll(sides, k)
+    {
+        autoPtr<sphKernel> kernel(makeKernel());
+        cellLinkedList neighbours(kernel->rSupport());
+        sphParticles cloud(sphParticles::cube(sides[k], dx, 1000));
+        labelList newToOld;
+        neighbours.build(cloud.x, newToOld);
+        cloud.reorder(newToOld);
+        autoPtr<surfaceTension> model(makeModel(sigma));
+        if (summation)
+        {
+            scalarField n(cloud.size(), kernel->Wtab(0));
+            neighbours.forEachNeighbour
+            (
+                cloud.x, kernel->rSupport2(),
+                [&](const label i, const label, const vector&, const scalar r2)
+                {
+                    n[i] += kernel->Wtab(r2);
+                }
+            );
+            cloud.rho = cloud.mass*n;
+            model->setNumberDensity(true);
+        }
+        model->prepare(cloud, cloud.rho, kernel());
+        E[k] = model->surfaceEnergy(cloud, neighbours, kernel());
+    }
+    const scalar n0 = 12, n1 = 16, n2 = 20;
+    return ((E[2] - E[1])/(n2 - n1) - (E[1] - E[0])/(n1 - n0))/(n2 - n0);
+}
+
+} // End anonymous namespace
+
+
 TEST(areaEnergy, noForceOrEnergyInsideALattice)
 {
     // The interior of a cube: gradients vanish there, so the energy is that
     // of its faces, edges and corners; a quadratic fit over the side gives
     // the face energy, 6 sigma L^2
     const scalar sigma = 0.0728;
-    scalarList E(3);
-    const labelList sides({12, 16, 20});
-    forAll(sides, k)
-    {
-        autoPtr<sphKernel> kernel(makeKernel());
-        cellLinkedList neighbours(kernel->rSupport());
-        sphParticles cloud(sphParticles::cube(sides[k], dx, 1000));
-        labelList newToOld;
-        neighbours.build(cloud.x, newToOld);
-        cloud.reorder(newToOld);
-        autoPtr<surfaceTension> model(makeModel(sigma));
-        model->prepare(cloud, cloud.rho, kernel());
-        E[k] = model->surfaceEnergy(cloud, neighbours, kernel());
-    }
-    // E(n) = a n^2 + b n + c exactly for n beyond the support
-    const scalar n0 = 12, n1 = 16, n2 = 20;
-    const scalar a =
-        ((E[2] - E[1])/(n2 - n1) - (E[1] - E[0])/(n1 - n0))/(n2 - n0);
-    EXPECT_NEAR(a, 6*sigma*sqr(dx), 1e-9*sigma*sqr(dx));
+    EXPECT_NEAR
+    (
+        faceEnergyCoefficient(sigma, false), 6*sigma*sqr(dx),
+        1e-9*sigma*sqr(dx)
+    );
 }
 
 
 TEST(areaEnergy, summationCalibrationGivesSigmaPerFaceArea)
 {
-    // As above with the summation density's volumes 1/n (numberDensity):
-    // the calibration on them gives the faces sigma per unit area
+    // As above with the summation density's volumes 1/n: the calibration
+    // on them gives the faces sigma per unit area
     const scalar sigma = 0.0728;
-    scalarList E(3);
-    const labelList sides({12, 16, 20});
-    forAll(sides, k)
-    {
-        autoPtr<sphKernel> kernel(makeKernel());
-        cellLinkedList neighbours(kernel->rSupport());
-        sphParticles cloud(sphParticles::cube(sides[k], dx, 1000));
-        labelList newToOld;
-        neighbours.build(cloud.x, newToOld);
-        cloud.reorder(newToOld);
-        scalarField n(cloud.size(), kernel->Wtab(0));
-        neighbours.forEachNeighbour
-        (
-            cloud.x, kernel->rSupport2(),
-            [&](const label i, const label, const vector&, const scalar r2)
-            {
-                n[i] += kernel->Wtab(r2);
-            }
-        );
-        cloud.rho = cloud.mass*n;
-        autoPtr<surfaceTension> model(makeModel(sigma));
-        model->setNumberDensity(true);
-        model->prepare(cloud, cloud.rho, kernel());
-        E[k] = model->surfaceEnergy(cloud, neighbours, kernel());
-    }
-    const scalar n0 = 12, n1 = 16, n2 = 20;
-    const scalar a =
-        ((E[2] - E[1])/(n2 - n1) - (E[1] - E[0])/(n1 - n0))/(n2 - n0);
-    EXPECT_NEAR(a, 6*sigma*sqr(dx), 1e-5*sigma*sqr(dx));
+    EXPECT_NEAR
+    (
+        faceEnergyCoefficient(sigma, true), 6*sigma*sqr(dx),
+        1e-5*sigma*sqr(dx)
+    );
 }
 
 
