@@ -39,6 +39,20 @@ autoPtr<surfaceTension> makeModel(const scalar sigma)
     );
 }
 
+
+//- sphProperties of an inviscid areaEnergy run (Tait with the given extra
+//  entries) with the given density treatment
+std::string inviscidText(const std::string& treatment, const std::string& eos)
+{
+    return
+        "kernel cubicBSpline; hByDx 1.3; densityTreatment " + treatment + ";"
+        " densityReinitialisation { model none; interval 0; }"
+        " XSPH { epsilon 0; } viscosity { model none; }"
+        " internalEnergy true;"
+        " equationOfState { model Tait; rho0 1000; c0 20; gamma 7;" + eos + " }"
+        " surfaceTension { model areaEnergy; sigma 0.0728; }";
+}
+
 //- A ball of lattice sites of radius R/dx, each moved at random by up to
 //  jitter dx, sorted by the neighbour list
 sphParticles jitteredBall
@@ -127,15 +141,7 @@ TEST_P(areaEnergyJitter, kineticPlusInternalPlusSurfaceEnergyIsConserved)
     }
     sphSystem sph
     (
-        sphTest::dictFromString
-        (
-            "kernel cubicBSpline; hByDx 1.3; densityTreatment continuity;"
-            " densityReinitialisation { model none; interval 0; }"
-            " XSPH { epsilon 0; } viscosity { model none; }"
-            " internalEnergy true;"
-            " equationOfState { model Tait; rho0 1000; c0 20; gamma 7; }"
-            " surfaceTension { model areaEnergy; sigma 0.0728; }"
-        ),
+        sphTest::dictFromString(inviscidText("continuity", "")),
         std::move(cloud),
         dx,
         boundBox(point::uniform(-1), point::uniform(1))
@@ -315,15 +321,7 @@ TEST(areaEnergy, summationDensityWithClippedTaitIsThePotentialsGradient)
     }
     sphSystem sph
     (
-        sphTest::dictFromString
-        (
-            "kernel cubicBSpline; hByDx 1.3; densityTreatment numberDensity;"
-            " densityReinitialisation { model none; interval 0; }"
-            " XSPH { epsilon 0; } viscosity { model none; }"
-            " internalEnergy true;"
-            " equationOfState { model Tait; rho0 1000; c0 20; gamma 7; pMin 0; }"
-            " surfaceTension { model areaEnergy; sigma 0.0728; }"
-        ),
+        sphTest::dictFromString(inviscidText("numberDensity", " pMin 0;")),
         std::move(cloud),
         dx,
         boundBox(point::uniform(-1), point::uniform(1))
