@@ -51,7 +51,8 @@ void writeField
 }
 
 
-// Read one field of the cloud, of size n
+// Read one field of the cloud, of size n; an optional one only if the time
+// folder holds it
 template<class Type>
 void readField
 (
@@ -59,23 +60,26 @@ void readField
     const Foam::fileName& local,
     const Foam::word& name,
     const Foam::label n,
-    Foam::List<Type>& values
+    Foam::List<Type>& values,
+    const bool optional = false
 )
 {
     using namespace Foam;
-    IOField<Type> field
+    IOobject io
     (
-        IOobject
-        (
-            name,
-            runTime.timeName(),
-            local,
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
+        name,
+        runTime.timeName(),
+        local,
+        runTime,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
     );
+    if (optional && !io.typeHeaderOk<IOField<Type>>(true))
+    {
+        return;
+    }
+    IOField<Type> field(io);
     if (field.size() != n)
     {
         FatalErrorInFunction
@@ -84,25 +88,6 @@ void readField
             << exit(FatalError);
     }
     values.transfer(field);
-}
-
-
-// Read one field of the cloud if the time folder holds it
-template<class Type>
-void readOptionalField
-(
-    const Foam::Time& runTime,
-    const Foam::fileName& local,
-    const Foam::word& name,
-    const Foam::label n,
-    Foam::List<Type>& values
-)
-{
-    Foam::IOobject io(name, runTime.timeName(), local, runTime);
-    if (io.typeHeaderOk<Foam::IOField<Type>>(true))
-    {
-        readField(runTime, local, name, n, values);
-    }
 }
 
 } // End anonymous namespace
@@ -365,8 +350,8 @@ void Foam::sphCloudIO::read
     readField(runTime_, local, "dedt", n, cloud.dedt);
     readField(runTime_, local, "dxXSPH", n, cloud.dxXSPH);
     readField(runTime_, local, "n", n, cloud.n);
-    readOptionalField(runTime_, local, "colour", n, cloud.colour);
-    readOptionalField(runTime_, local, "gradColour", n, cloud.gradColour);
+    readField(runTime_, local, "colour", n, cloud.colour, true);
+    readField(runTime_, local, "gradColour", n, cloud.gradColour, true);
 
     IOdictionary state
     (
