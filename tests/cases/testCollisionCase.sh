@@ -90,6 +90,15 @@ rm "$root/include/case/collisionDict"
 cp "$ref/headOnCollision/collisionDict" "$root/include/case/"
 sameCase "$ref/headOnCollision" "$root/include/case"
 
+# sph/surfaceTension selects the solver's model; its other entries stay
+cp "$tut/headOnCollision/collisionDict" "$root/pairwise.dict"
+foamDictionary "$root/pairwise.dict" -entry sph/surfaceTension -set pairwiseForce > /dev/null
+generate "$root/pairwise.dict" "$root/pairwise"
+diff <(expanded "$ref/headOnCollision/sph/constant/sphProperties" | sed 's/model *csf;/model pairwiseForce;/') \
+    <(expanded "$root/pairwise/sph/constant/sphProperties" | sed 's/model *pairwiseForce;/model pairwiseForce;/') \
+    || fail "sph/surfaceTension pairwiseForce: not the reference's sphProperties with that model"
+echo "  pairwise: the reference's sphProperties with model pairwiseForce"
+
 # Bad input
 nFailed=0
 sum() { (cd "$1" && find . -type f | sort | xargs md5sum); }
@@ -130,6 +139,7 @@ bad misspelt "unknown weberNumbr" -- -entry weberNumbr -set 30
 bad sizeRatio "'sizeRatio' range" -- -entry sizeRatio -set 1.5
 bad resolution "'cellsPerRadius' integer" -- -entry vof/cellsPerRadius -set 12.5
 bad smallDomain "'domain' 1.5" -- -entry vof/domain -set "(6 1 1)"
+bad surfaceForce "'surfaceTension' pairwiseForse pairwiseForce" -- -entry sph/surfaceTension -set pairwiseForse
 
 # An existing output folder is not overwritten without -force
 collisionCase "$tut/headOnCollision/collisionDict" "$root/headOnCollision" \

@@ -1,4 +1,5 @@
 #include "collisionSetup.H"
+#include "surfaceTension.H"
 #include "ashgrizPoo.H"
 #include "dimensionSet.H"
 #include "mathematicalConstants.H"
@@ -23,7 +24,7 @@ static const wordList vofEntries
 static const wordList sphEntries
 ({
     "particlesPerDrop", "soundSpeedFactor", "soundSpeed", "alpha", "maxCo",
-    "domain"
+    "domain", "surfaceTension"
 });
 
 
@@ -257,6 +258,20 @@ Foam::collisionSetup::collisionSetup(const dictionary& dict)
     const scalar alpha = 0.05;
     sphAlpha = number(sph, "alpha", dimless, 0, false, 1, &alpha);
     sphMaxCo = number(sph, "maxCo", dimless, 0, true, 1, &co);
+
+    // A surface-tension model known to the solver; empty: the template's
+    sphSurfaceTension = sph.getOrDefault<word>("surfaceTension", word::null);
+    const wordList models
+    (
+        surfaceTension::dictionaryConstructorTablePtr_->sortedToc()
+    );
+    if (!sphSurfaceTension.empty() && !models.found(sphSurfaceTension))
+    {
+        FatalIOErrorInFunction(sph)
+            << "entry 'surfaceTension' in " << sph.name() << ": unknown model "
+            << sphSurfaceTension << nl << "    valid models: "
+            << flatOutput(models) << exit(FatalIOError);
+    }
 
     dx = Ds/2/cellsPerRadius;
     sphSpacing =

@@ -22,10 +22,11 @@ Description
         writeInterval   5e-5;
         vof { cellsPerRadius 15; wedgeAngle 5; maxCo 0.3; domain (6 3.5 3.5); }
         sph { particlesPerDrop 2000; soundSpeedFactor 10; alpha 0.05; maxCo 0.3;
-              domain (20 4 4); }
+              domain (20 4 4); surfaceTension pairwiseForce; }
     \endverbatim
     (the vof and sph entries are optional; soundSpeed [m/s] replaces
-    soundSpeedFactor). Domains are half-lengths in radii of the larger drop;
+    soundSpeedFactor; surfaceTension, a model of the solver's, replaces the
+    template's csf). Domains are half-lengths in radii of the larger drop;
     the SPH one defaults to sphBound() and may not be smaller. An entry may carry its units, e.g. rho [kg/m^3] 998,
     which are checked. Unknown entries are errors, so that a misspelt one is
     not silently left at its default; values of one's own belong in a
@@ -61,6 +62,7 @@ struct collisionSetup
         vector domain;
         label particlesPerDrop;
         scalar c0, sphAlpha, sphMaxCo;
+        word sphSurfaceTension;
         vector sphDomain;
 
     // Derived

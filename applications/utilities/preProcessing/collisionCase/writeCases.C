@@ -76,6 +76,14 @@ void Foam::writeSphCase
     tmpl::set(props, "equationOfState/rho0", tmpl::tokens(c.rho));
     tmpl::set(props, "equationOfState/c0", tmpl::tokens(c.c0));
     tmpl::set(props, "surfaceTension/sigma", tmpl::tokens(c.sigma));
+    if (!c.sphSurfaceTension.empty())
+    {
+        tmpl::set
+        (
+            props, "surfaceTension/model",
+            List<token>(1, token(c.sphSurfaceTension))
+        );
+    }
     tmpl::set(props, "viscosity/mu", tmpl::tokens(c.mu));
     tmpl::write(dir/"constant/sphProperties", props, source);
 
