@@ -1,6 +1,8 @@
 // Particle shifting: a displaced particle moves back towards the regular
 // arrangement; none at the free surface; bad input
 #include "sphSystem.H"
+#include "particleShifting.H"
+#include "sphOperators.H"
 #include "testHelpers.H"
 #include <gtest/gtest.h>
 #include <utility>
@@ -24,12 +26,14 @@ std::string shiftingText(const std::string& shifting)
 }
 
 // Position and velocity of the particle of original index id after a step
+// (and the pairs that step visited)
 std::pair<vector, vector> stateAfterStep
 (
     sphParticles cloud,
     const label id,
     const std::string& text,
-    const scalar dt = 1e-9
+    const scalar dt = 1e-9,
+    label* nPairs = nullptr
 )
 {
     sphSystem sph
@@ -38,6 +42,10 @@ std::pair<vector, vector> stateAfterStep
     );
     sph.start();
     sph.evolve(dt);
+    if (nPairs)
+    {
+        *nPairs = sph.nPairs();
+    }
     const label i = sphTest::byOrigId(sph.cloud(), id);
     if (i < 0)
     {
@@ -133,6 +141,92 @@ TEST(particleShifting, fieldCorrectionCarriesALinearVelocityField)
     // Corrected by s dy to the lattice's gradient accuracy (1%)
     EXPECT_NEAR(on.second.x() - U0.x(), s*dy, 0.02*mag(s*dy));
     EXPECT_NEAR(on.second.y(), 0, 1e-9*mag(s*dy));
+}
+
+
+TEST(particleShifting, aGivenColourGradientIsUsedAsItsOwn)
+{
+    // The colour gradient handed in (the surface force's cache) gives the
+    // shift of the shifting's own colour pass, bit for bit, fields included
+    const scalar dx = 1e-6;
+    sphParticles cloud(sphParticles::cube(9, dx, 1000));
+    cloud.x[40].x() += 0.2*dx;
+    forAll(cloud.U, i)
+    {
+        cloud.U[i] = vector(1e3*cloud.x[i].y(), 0, 0);
+    }
+    autoPtr<sphKernel> kernel
+    (
+        sphKernel::New(sphTest::dictFromString("kernel cubicBSpline; hByDx 1.3;"), dx)
+    );
+    cellLinkedList neighbours(kernel->rSupport());
+    labelList newToOld;
+    neighbours.build(cloud.x, newToOld);
+    cloud.reorder(newToOld);
+    const particleShifting shifting
+    (
+        sphTest::dictFromString("particleShifting { coefficient 0.05; }")
+    );
+    const vectorField gradC
+    (
+        sphTools::colourGradient
+        (
+            cloud.x, scalarField(cloud.mass/cloud.rho), neighbours, *kernel
+        )
+    );
+
+    sphParticles own(cloud), given(cloud);
+    shifting.shift(own, neighbours, *kernel);
+    shifting.shift(given, neighbours, *kernel, &gradC);
+    EXPECT_GT(max(mag(own.x - cloud.x)), 1e-4*dx);
+    forAll(own.x, i)
+    {
+        EXPECT_EQ(given.x[i], own.x[i]);
+        EXPECT_EQ(given.U[i], own.U[i]);
+        EXPECT_EQ(given.rho[i], own.rho[i]);
+    }
+    EXPECT_EQ(shifting.nLoops(true), 1);
+    EXPECT_EQ(shifting.nLoops(false), 2);
+}
+
+
+TEST(particleShifting, withLaggedCsfNormalsTheShiftTakesTheCsfColourCache)
+{
+    // At rest and for a step too short to drift, the cache of the last
+    // evaluation is the colour gradient of the present positions: the
+    // shift is that of its own colour pass (laggedNormals false) to
+    // rounding
+    const label n = 9;
+    const scalar dx = 1e-6;
+    sphParticles cloud(sphParticles::cube(n, dx, 1000));
+    const label centre = particleAt(cloud, vector(4*dx, 4*dx, 4*dx), dx);
+    ASSERT_GE(centre, 0);
+    cloud.x[centre].x() += 0.2*dx;
+    const std::string csf
+    (
+        " viscosity { model none; } particleShifting { coefficient 0.05; }"
+        " surfaceTension { model csf; sigma 0.0728; laggedNormals "
+    );
+    label pairsLagged = 0, pairsPresent = 0;
+    const vector lagged
+    (
+        stateAfterStep
+        (
+            cloud, centre, shiftingText(csf + "true; }"), 1e-15, &pairsLagged
+        ).first
+    );
+    const vector present
+    (
+        stateAfterStep
+        (
+            cloud, centre, shiftingText(csf + "false; }"), 1e-15, &pairsPresent
+        ).first
+    );
+    ASSERT_LT(lagged.x(), (4 + 0.2)*dx - 1e-3*dx);      // it shifted
+    EXPECT_LT(mag(lagged - present), 1e-9*dx);
+    // Neither the shift nor csf ran a colour pass of its own: the rate
+    // loop and the field correction, against those and two colour passes
+    EXPECT_EQ(pairsPresent, 2*pairsLagged);
 }
 
 

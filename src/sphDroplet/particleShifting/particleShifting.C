@@ -96,7 +96,8 @@ void Foam::particleShifting::shift
 (
     sphParticles& cloud,
     const cellLinkedList& neighbours,
-    const sphKernel& kernel
+    const sphKernel& kernel,
+    const vectorField* givenGradC
 ) const
 {
     if (!active())
@@ -111,10 +112,19 @@ void Foam::particleShifting::shift
     {
         V[i] = cloud.mass[i]/cloud.rho[i];
     }
-    const vectorField gradC
+    const tmp<vectorField> tGradC
     (
-        sphTools::colourGradient(cloud.x, V, neighbours, kernel)
+        givenGradC
+      ? tmp<vectorField>(*givenGradC)
+      : tmp<vectorField>
+        (
+            new vectorField
+            (
+                sphTools::colourGradient(cloud.x, V, neighbours, kernel)
+            )
+        )
     );
+    const vectorField& gradC = tGradC();
 
     // At the free surface grad C is along the normal: no shift there
     const scalar a = coefficient_*sqr(h);

@@ -24,6 +24,10 @@ Description
     the damping by about 1%, so the damping's growth with A has another
     cause). Neither form conserves momentum and energy exactly.
 
+    Where the surface force keeps the colour gradient of the last rate
+    evaluation (csf's lagged normals) the shift takes that one, one drift
+    behind, instead of a colour pass of its own.
+
     The shift of a step is A h^2 |grad C|, about 0.05 A h for a disordered
     interior; the neighbour list of the step is kept (pairs that move into
     the support's last 2% are missed; W is 1e-4 of W(0) there).
@@ -76,18 +80,21 @@ public:
         return coefficient_ > 0;
     }
 
-    //- Pair loops of a shift
-    label nLoops() const
+    //- Pair loops of a shift, with the colour gradient given or not
+    label nLoops(const bool givenGradC) const
     {
-        return fieldCorrection_ ? 2 : 1;
+        return (fieldCorrection_ ? 1 : 0) + (givenGradC ? 0 : 1);
     }
 
-    //- Shift the particles of the cloud, sorted by the neighbour list
+    //- Shift the particles of the cloud, sorted by the neighbour list,
+    //  down grad C: gradC if given (the last rate evaluation's, one drift
+    //  behind), else that of the present positions
     void shift
     (
         sphParticles& cloud,
         const cellLinkedList& neighbours,
-        const sphKernel& kernel
+        const sphKernel& kernel,
+        const vectorField* gradC = nullptr
     ) const;
 };
 

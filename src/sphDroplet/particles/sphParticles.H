@@ -96,6 +96,13 @@ public:
 
     // Member functions
 
+        //- The colour cache holds an evaluation for every particle (a
+        //  summed colour is at least V_i W(0) > 0)
+        bool colourCached() const
+        {
+            return colour.size() == size() && size() && min(colour) > 0;
+        }
+
         label size() const
         {
             return x.size();

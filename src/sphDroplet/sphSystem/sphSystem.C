@@ -206,7 +206,7 @@ Foam::scalar Foam::sphSystem::haloWidth() const
         surfaceTension_->nLoops()
     );
     const label nChained =
-        (shifting_.active() ? shifting_.nLoops() : 0)
+        (shifting_.active() ? shifting_.nLoops(false) : 0)
       + nRates
       + reinit_->nLoops();
     return nChained*kernel_->rSupport();

@@ -53,8 +53,16 @@ void Foam::sphSystem::searchNeighbours()
     }
     if (shifting_.active())
     {
-        shifting_.shift(cloud_, neighbours_, *kernel_);
-        nPairs_ += shifting_.nLoops()*lastLoopPairs_;
+        // The surface force's colour gradient of the last evaluation, where
+        // it keeps one: the shift's own colour pass is saved
+        const bool cached =
+            surfaceTension_->refreshesColourCache() && cloud_.colourCached();
+        shifting_.shift
+        (
+            cloud_, neighbours_, *kernel_,
+            cached ? &cloud_.gradColour : nullptr
+        );
+        nPairs_ += shifting_.nLoops(cached)*lastLoopPairs_;
     }
 }
 

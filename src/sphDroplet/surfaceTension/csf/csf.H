@@ -105,6 +105,11 @@ public:
         const sphKernel& kernel
     ) const;
 
+    virtual bool refreshesColourCache() const
+    {
+        return laggedNormals_;
+    }
+
     virtual label nTermLoops() const
     {
         return laggedNormals_ ? 0 : 1;

@@ -40,11 +40,10 @@ void Foam::csfTerm::prepare
     }
 
     // Outward normals: minus the gradient of the colour c = sum_j V_j W_ij,
-    // of the present positions unless the cache holds the last step's (a
-    // summed colour is at least V_i W(0) > 0)
+    // of the present positions unless the cache holds the last step's
     scalarField& c = cloud.colour;
     vectorField& gradC = cloud.gradColour;
-    if (!lagged || c.size() != n || !n || min(c) <= 0)
+    if (!lagged || !cloud.colourCached())
     {
         sphTools::colourAndGradient(cloud.x, V, neighbours, kernel, c, gradC);
     }

@@ -155,6 +155,13 @@ public:
         return nullptr;
     }
 
+    //- Each rate evaluation leaves the colour and its gradient of its
+    //  positions in the cloud's cache (sphParticles::colour, gradColour)
+    virtual bool refreshesColourCache() const
+    {
+        return false;
+    }
+
     //- Neighbour loops of pairTerm's preparation (for pair counts)
     virtual label nTermLoops() const
     {
