@@ -151,4 +151,22 @@ grep -q "^$victim .* failed " "$out/map.dat" || fail "map.dat does not mark $vic
     || { cat "$copies/log.4"; fail "the run after the failure did not rerun only $victim"; }
 echo "  a failing point: reported, exit code 1, the others run; the next run reruns only it"
 
+# -templates: collisionCase's templates from elsewhere reach every point;
+# a folder without an sph/ template is refused before anything is run
+tpl="$copies/templates"
+cp -r "$testsDir/../applications/utilities/preProcessing/collisionCase/templates" "$tpl"
+foamDictionary "$tpl/sph/constant/sphProperties" -entry XSPH -set "{ epsilon 0; }" > /dev/null \
+    || fail "foamDictionary on the copied template"
+(cd "$dir" && ./Allrun -quick -force -templates "$tpl") > "$copies/log.5" 2>&1 \
+    || { cat "$copies/log.5"; fail "Allrun -quick -templates"; }
+for p in "$out"/points/*/sph/constant/sphProperties
+do
+    [ "$(foamDictionary -entry XSPH/epsilon -value "$p")" = 0 ] \
+        || fail "-templates: $p is not the copied template's"
+done
+(cd "$dir" && ./Allrun -quick -templates "$copies/bin") > "$copies/log.6" 2>&1 \
+    && fail "-templates without an sph/ template: exit code 0"
+grep -q "has no sph/ case template" "$copies/log.6" || { cat "$copies/log.6"; fail "-templates: no message"; }
+echo "  -templates: the copied template in every point; a folder without sph/ refused"
+
 pass "regimeMap -quick from a copy: $nPoints points, map.dat/md/png; resumed without rerunning; a failed point reported"
