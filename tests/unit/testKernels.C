@@ -134,7 +134,6 @@ TEST_P(kernelTest, halfSpaceDepthInvertsTheHalfSpaceColour)
     // the sphere of radius r meets it in the area 2 pi r (r + d), |d| < r
     const scalar h = 2e-6;
     autoPtr<sphKernel> W(sphKernel::New(GetParam(), h, dictionary()));
-    const scalar pi = constant::mathematical::pi;
     for (const scalar d : {-1.5*h, -0.4*h, 0.0, 0.3*h, 0.9*h, 1.6*h})
     {
         const scalar C = radialIntegral
