@@ -53,6 +53,40 @@ std::string inviscidText(const std::string& treatment, const std::string& eos)
         " surfaceTension { model areaEnergy; sigma 0.0728; }";
 }
 
+//- The inviscid system of the cloud with random velocities (and, with
+//  jitterRho, densities within 1% of rho0), its rates evaluated
+autoPtr<sphSystem> startedInviscid
+(
+    sphParticles&& cloud,
+    const label seed,
+    const bool jitterRho,
+    const std::string& treatment,
+    const std::string& eos
+)
+{
+    Random rnd(seed);
+    forAll(cloud.x, i)
+    {
+        cloud.U[i] = rnd.sample01<vector>() - vector::uniform(0.5);
+        if (jitterRho)
+        {
+            cloud.rho[i] = 1000*(1 + 0.02*(rnd.sample01<scalar>() - 0.5));
+        }
+    }
+    autoPtr<sphSystem> sph
+    (
+        new sphSystem
+        (
+            sphTest::dictFromString(inviscidText(treatment, eos)),
+            std::move(cloud),
+            dx,
+            boundBox(point::uniform(-1), point::uniform(1))
+        )
+    );
+    sph->start();
+    return sph;
+}
+
 //- A ball of lattice sites of radius R/dx, each moved at random by up to
 //  jitter dx, sorted by the neighbour list
 sphParticles jitteredBall
@@ -132,21 +166,14 @@ TEST_P(areaEnergyJitter, kineticPlusInternalPlusSurfaceEnergyIsConserved)
     // the larger jitter brings pairs inside the repulsive core
     autoPtr<sphKernel> kernel(makeKernel());
     cellLinkedList unused(kernel->rSupport());
-    sphParticles cloud(jitteredBall(4.5, GetParam(), unused));
-    Random rnd(5);
-    forAll(cloud.x, i)
-    {
-        cloud.U[i] = rnd.sample01<vector>() - vector::uniform(0.5);
-        cloud.rho[i] = 1000*(1 + 0.02*(rnd.sample01<scalar>() - 0.5));
-    }
-    sphSystem sph
+    autoPtr<sphSystem> tSph
     (
-        sphTest::dictFromString(inviscidText("continuity", "")),
-        std::move(cloud),
-        dx,
-        boundBox(point::uniform(-1), point::uniform(1))
+        startedInviscid
+        (
+            jitteredBall(4.5, GetParam(), unused), 5, true, "continuity", ""
+        )
     );
-    sph.start();
+    const sphSystem& sph = tSph();
     const sphParticles& c = sph.cloud();
     const sphTest::rateSums r(sphTest::sumRates(c));
 
@@ -313,20 +340,15 @@ TEST(areaEnergy, summationDensityWithClippedTaitIsThePotentialsGradient)
     // ball, the internal power is dU_int/dt and the kinetic power -dU/dt
     autoPtr<sphKernel> kernel(makeKernel());
     cellLinkedList unused(kernel->rSupport());
-    sphParticles cloud(jitteredBall(4.5, 0.3, unused));
-    Random rnd(7);
-    forAll(cloud.x, i)
-    {
-        cloud.U[i] = rnd.sample01<vector>() - vector::uniform(0.5);
-    }
-    sphSystem sph
+    autoPtr<sphSystem> tSph
     (
-        sphTest::dictFromString(inviscidText("numberDensity", " pMin 0;")),
-        std::move(cloud),
-        dx,
-        boundBox(point::uniform(-1), point::uniform(1))
+        startedInviscid
+        (
+            jitteredBall(4.5, 0.3, unused), 7, false, "numberDensity",
+            " pMin 0;"
+        )
     );
-    sph.start();
+    const sphSystem& sph = tSph();
     const sphParticles& c = sph.cloud();
     const sphTest::rateSums r(sphTest::sumRates(c));
     label nTension = 0, nCompressed = 0;
