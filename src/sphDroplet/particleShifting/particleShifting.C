@@ -112,19 +112,12 @@ void Foam::particleShifting::shift
     {
         V[i] = cloud.mass[i]/cloud.rho[i];
     }
-    const tmp<vectorField> tGradC
-    (
-        givenGradC
-      ? tmp<vectorField>(*givenGradC)
-      : tmp<vectorField>
-        (
-            new vectorField
-            (
-                sphTools::colourGradient(cloud.x, V, neighbours, kernel)
-            )
-        )
-    );
-    const vectorField& gradC = tGradC();
+    vectorField ownGradC;
+    if (!givenGradC)
+    {
+        ownGradC = sphTools::colourGradient(cloud.x, V, neighbours, kernel);
+    }
+    const vectorField& gradC = givenGradC ? *givenGradC : ownGradC;
 
     // At the free surface grad C is along the normal: no shift there
     const scalar a = coefficient_*sqr(h);
