@@ -2,6 +2,7 @@
 # The collision-analysis function objects on the reduced headOnCoalescence
 # case in the paper's formulation (250 particles per drop, the paper's
 # Mie-Grueneisen EOS, alpha 0.1, no surface force, to 10 us):
+#  - the kinetic energy split into resolved flow and fluctuation;
 #  - the outcome summary has every entry and foamDictionary reads it;
 #  - mirror symmetry: two equal drops on mirror-image lattices, head-on,
 #    keep every particle on its own side of the contact plane (mixing index
@@ -29,7 +30,7 @@ for kv in A1=2.2e9 A2=9.54e9 A3=1.46e10 C1=2.2e9 C2=0
 do
     foamDictionary "$p" -entry equationOfState/${kv%=*} -add ${kv#*=} > /dev/null
 done
-for fo in collisionOutcome laplacePressure dropShape regionVelocity
+for fo in collisionOutcome laplacePressure dropShape regionVelocity kineticEnergy
 do
     foamDictionary "$dir/system/controlDict" -entry functions/$fo/executeInterval -set 50 > /dev/null
 done
@@ -63,12 +64,21 @@ print("  pCentre %.4g Pa, R %.4g m, sigma %.4g (eq. 21: %.4g) N/m, We %.4g (eq. 
 assert pc > 0 and abs(sigma - pc*R/2) < 1e-6*sigma and abs(sigmaP - 2*sigma) < 1e-6*sigmaP
 assert abs(We - 1000*2**2*30e-6/sigma) < 1e-5*We and abs(WeP - We/2) < 1e-5*We
 for f in ["collisionOutcome/0/outcome.dat", "laplacePressure/0/laplacePressure.dat",
-          "dropShape/0/shape.dat", "regionVelocity/0/regionVelocity.dat"]:
+          "dropShape/0/shape.dat", "regionVelocity/0/regionVelocity.dat",
+          "kineticEnergy/0/kineticEnergy.dat"]:
     n = sum(1 for l in open(sys.argv[2] + "/" + f) if not l.startswith("#"))
     assert n >= 10, "%s has %d rows" % (f, n)
 s = np.loadtxt(sys.argv[2] + "/dropShape/0/shape.dat")
 print("  final semi-axes a = %.3g m, c = %.3g m" % (s[-1, 1], s[-1, 3]))
 assert s[-1, 1] > 1.6*s[-1, 3] and abs(s[-1, 7] - 1) < 1e-12
+# The kinetic energy split: drops of one velocity each start resolved, and
+# the impact scatters some into the particles
+k = np.loadtxt(sys.argv[2] + "/kineticEnergy/0/kineticEnergy.dat")
+print("  kinetic energy %.4g -> %.4g J, fluctuation %.3g -> %.3g of it"
+      % (k[0, 1], k[-1, 1], k[0, 4], k[-1, 4]))
+assert (k[:, 1] > 0).all() and (k[:, 3] >= 0).all() and (k[:, 3] < k[:, 1]).all()
+assert (abs(k[:, 4] - k[:, 3]/k[:, 1]) < 1e-5*k[:, 4] + 1e-30).all()
+assert k[0, 4] < 0.05 and k[-1, 4] > k[0, 4]
 PYEOF
 
 # The same drops carried at +5 m/s: the attached body leaves the mesh after

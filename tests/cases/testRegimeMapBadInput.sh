@@ -60,7 +60,8 @@ bad impactAboveRange impactParameter "B 1.5" -- -entry impactParameters -set "(0
 bad badCollision rho "range" -- -entry collision/liquid/rho -set -1
 bad misspeltInCollision particlesPerDrp -- -entry collision/sph/particlesPerDrp -set 300
 bad missingCollision "'collision'" -- -entry collision -remove
-bad pointsAndGrid "'weberNumbers'" points -- -entry points -set "((5 0))"
+bad pointRepeatsGrid "'points'" "We5_B0_D1" twice -- -entry points -set "((5 0))"
+bad gridWithoutB "'impactParameters' missing" -- -entry impactParameters -remove
 grid='for e in weberNumbers impactParameters; do foamDictionary "$f" -entry $e -remove; done'
 bad badPoint "'points'" "(We B)" -- sh "$grid && foamDictionary \"\$f\" -entry points -set '((5 0) (10))'"
 bad twicePoint "'points'" "We5_B0_D1" twice -- sh "$grid && foamDictionary \"\$f\" -entry points -set '((5 0) (10 0.5) (5 0 1))'"
