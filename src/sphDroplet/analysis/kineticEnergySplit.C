@@ -33,7 +33,7 @@ Foam::kineticEnergySplit Foam::kineticEnergySplit::of
         Vs[s] = mass[i]/rho[i];
     }
 
-    const scalar W0 = kernel.W(0);
+    const scalar W0 = kernel.Wtab(0);
     vectorField sumVuW(n);
     scalarField sumVW(n);
     forAll(xs, i)
