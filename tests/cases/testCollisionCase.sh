@@ -99,6 +99,17 @@ diff <(expanded "$ref/headOnCollision/sph/constant/sphProperties" | sed 's/model
     || fail "sph/surfaceTension pairwiseForce: not the reference's sphProperties with that model"
 echo "  pairwise: the reference's sphProperties with model pairwiseForce"
 
+# sph/properties: merged into the generated sphProperties, the rest kept
+cp "$tut/headOnCollision/collisionDict" "$root/props.dict"
+foamDictionary "$root/props.dict" -entry sph/properties \
+    -add "{ kernel wendlandC2; XSPH { epsilon 0; } equationOfState { pMin 0; } }" > /dev/null
+generate "$root/props.dict" "$root/props"
+diff <(expanded "$ref/headOnCollision/sph/constant/sphProperties" \
+        | sed 's/^kernel .*/kernel wendlandC2;/; s/epsilon .*/epsilon 0;/; s/^\( *gamma .*\)/\1\n    pMin 0;/; s/  */ /g') \
+    <(expanded "$root/props/sph/constant/sphProperties" | sed 's/  */ /g') \
+    || fail "sph/properties: not the reference's sphProperties with the three entries merged"
+echo "  properties: the reference's sphProperties with kernel, XSPH/epsilon and equationOfState/pMin merged"
+
 # Bad input
 nFailed=0
 sum() { (cd "$1" && find . -type f | sort | xargs md5sum); }

@@ -79,6 +79,9 @@ bad truncated collisionDict -- sh 'head -c $(($(wc -c < "$f")*2/3)) "$f" > "$f.x
 bad endBeforeWrite endTime writeInterval -- -entry writeInterval -set 1
 bad sphDomainTooSmall domain "cannot hold" -- -entry sph/domain -set "(6 3.5 3.5)"
 bad sphDomainScalar domain -- -entry sph/domain -set 6
+bad unknownSphProperty kernal "known entries" -- -entry sph/properties -add "{ kernal wendlandC2; }"
+bad sphPropertyFromLiquid viscosity/mu "give it there" -- -entry sph/properties -add "{ viscosity { mu 2e-3; } }"
+bad sphPropertiesScalar properties -- -entry sph/properties -add 1
 
 echo "$nCases bad collisionDicts"
 [ "$nFailed" -eq 0 ] || fail "$nFailed of $nCases bad collisionDicts not handled"

@@ -3,6 +3,7 @@
 #include "collisionRegime.H"
 #include "testHelpers.H"
 #include <gtest/gtest.h>
+#include <cmath>
 
 using namespace Foam;
 
@@ -54,14 +55,16 @@ word regimeOf
     bool merged,
     bool touched,
     scalar B = 0,
-    scalar penetration = 0
+    scalar penetration = 0,
+    const vector& axis = vector(1, 0, 0)
 )
 {
     return collisionRegime::names
     [
         classifier.classify
         (
-            ca.clusters(), dropMass, mixing, penetration, merged, touched, B
+            ca.clusters(), dropMass, mixing, penetration, merged, touched, B,
+            axis
         )
     ];
 }
@@ -94,6 +97,16 @@ TEST(clusterAnalysis, twoSpheresApart)
     EXPECT_EQ(regimeOf(ca, dropMass, 0, false, true), "bouncing");
     EXPECT_EQ(regimeOf(ca, dropMass, 0.3, true, true, 0.0), "reflexiveSeparation");
     EXPECT_EQ(regimeOf(ca, dropMass, 0.3, true, true, 0.6), "stretchingSeparation");
+
+    // The same two drops, parting across a collision axis along y: a sheet
+    // that tore in its plane, not a reflexive separation
+    const vector y(0, 1, 0);
+    EXPECT_EQ(regimeOf(ca, dropMass, 0.3, true, true, 0.0, 0, y), "fragmentation");
+    EXPECT_EQ(regimeOf(ca, dropMass, 0.3, true, true, 0.6, 0, y), "stretchingSeparation");
+    // Parting at 40 degrees from the axis is still along it
+    const vector a40(std::cos(0.698), std::sin(0.698), 0);
+    EXPECT_EQ(regimeOf(ca, dropMass, 0.3, true, true, 0.0, 0, a40), "reflexiveSeparation");
+    EXPECT_EQ(regimeOf(ca, dropMass, 0.3, true, true, 0.0, 0, vector(0, 0, 1)), "fragmentation");
 }
 
 

@@ -86,7 +86,8 @@ Foam::collisionRegime::regime Foam::collisionRegime::classify
     const scalar penetration,
     const bool everMerged,
     const bool everTouched,
-    const scalar impactParameter
+    const scalar impactParameter,
+    const vector& axis
 ) const
 {
     const counts c = count(clusters, smallestDropMass);
@@ -113,10 +114,31 @@ Foam::collisionRegime::regime Foam::collisionRegime::classify
     {
         return regime::bouncing;
     }
+    if (impactParameter >= reflexiveMaxB_)
+    {
+        return regime::stretchingSeparation;
+    }
     return
-        impactParameter < reflexiveMaxB_
+        partAlong(clusters, axis)
       ? regime::reflexiveSeparation
-      : regime::stretchingSeparation;
+      : regime::fragmentation;
+}
+
+
+bool Foam::collisionRegime::partAlong
+(
+    const List<sphCluster>& clusters,
+    const vector& axis
+)
+{
+    if (clusters.size() < 2)
+    {
+        return false;
+    }
+    // The clusters are sorted by mass, largest first
+    const vector d = clusters[1].centre - clusters[0].centre;
+    const scalar along = mag(d & axis);
+    return along >= mag(d - (d & axis)*axis);
 }
 
 

@@ -23,7 +23,10 @@ Description
       - bouncing: the drops touched and separated without mixing;
       - reflexiveSeparation / stretchingSeparation: the drops merged and
         separated again; reflexive for impact parameters below
-        reflexiveMaxB, stretching above.
+        reflexiveMaxB, stretching above. Below reflexiveMaxB the two
+        largest drops must part along the collision axis: drops that part
+        across it come from a sheet that tore (at high We), and are a
+        fragmentation.
 
     A major drop is a cluster of at least satelliteMassFraction of the
     smallest initial drop's mass; a satellite is a smaller cluster of at
@@ -115,8 +118,17 @@ public:
         const scalar penetration,
         const bool everMerged,
         const bool everTouched,
-        const scalar impactParameter
+        const scalar impactParameter,
+        const vector& axis
     ) const;
+
+    //- Do the two largest clusters part along the unit vector axis (the
+    //  axial component of the line between their centres the larger)?
+    static bool partAlong
+    (
+        const List<sphCluster>& clusters,
+        const vector& axis
+    );
 
     //- Penetration 1 - d/contactDistance, d the distance between the
     //  centres of mass of the particles of drops 0 and 1 (0 when either

@@ -11,6 +11,15 @@ Foam::sphSystem::densityTreatmentNames
 });
 
 
+const Foam::wordList Foam::sphSystem::propertyNames
+({
+    "kernel", "hByDx", "densityTreatment", "densityReinitialisation",
+    "XSPH", "artificialViscosity", "internalEnergy", "equationOfState",
+    "logInterval", "surfaceTension", "viscosity", "particleShifting",
+    "runawayGuard"
+});
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sphSystem::sphSystem
@@ -46,16 +55,7 @@ Foam::sphSystem::sphSystem
     lastLoopPairs_(0),
     offsetReported_(false)
 {
-    sphTools::checkKeywords
-    (
-        sphDict,
-        {
-            "kernel", "hByDx", "densityTreatment", "densityReinitialisation",
-            "XSPH", "artificialViscosity", "internalEnergy",
-            "equationOfState", "logInterval", "surfaceTension", "viscosity",
-            "particleShifting", "runawayGuard"
-        }
-    );
+    sphTools::checkKeywords(sphDict, propertyNames);
 
     surfaceTension_->setNumberDensity
     (

@@ -84,6 +84,9 @@ public:
 
     static const Enum<densityTreatment> densityTreatmentNames;
 
+    //- The entries of constant/sphProperties
+    static const wordList propertyNames;
+
 
 private:
 

@@ -139,7 +139,8 @@ bool Foam::functionObjects::collisionOutcome::execute()
             a.penetration,
             everMerged_,
             everTouched_,
-            par.impactParameter
+            par.impactParameter,
+            par.axis
         )
     ];
     if (a.massFraction >= minMassInMesh_)

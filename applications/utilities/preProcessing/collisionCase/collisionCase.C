@@ -22,7 +22,8 @@ Description
 
     The cases are the template case folders templates/sph and templates/vof
     (or -templates <dir>) with the entries that depend on the collision set;
-    the SPH models are those of templates/sph/constant/sphProperties.
+    the SPH models are those of templates/sph/constant/sphProperties, with
+    the collisionDict's sph/properties merged into them.
 
     A bad collisionDict stops it with a FatalIOError naming the file and the
     entry before anything is written; an existing case is replaced only

@@ -4,6 +4,7 @@
 #include "dimensionSet.H"
 #include "mathematicalConstants.H"
 #include "wordRes.H"
+#include "sphSystem.H"
 
 namespace Foam
 {
@@ -24,7 +25,14 @@ static const wordList vofEntries
 static const wordList sphEntries
 ({
     "particlesPerDrop", "soundSpeedFactor", "soundSpeed", "alpha", "maxCo",
-    "domain", "surfaceTension"
+    "domain", "surfaceTension", "properties"
+});
+
+// The sphProperties entries that collisionCase sets from the collisionDict
+static const wordList setFromCollision
+({
+    "artificialViscosity/alpha", "equationOfState/rho0", "equationOfState/c0",
+    "surfaceTension/sigma", "surfaceTension/model", "viscosity/mu"
 });
 
 
@@ -271,6 +279,24 @@ Foam::collisionSetup::collisionSetup(const dictionary& dict)
             << "entry 'surfaceTension' in " << sph.name() << ": unknown model "
             << sphSurfaceTension << nl << "    valid models: "
             << flatOutput(models) << exit(FatalIOError);
+    }
+
+    // sph/properties: entries of the solver's sphProperties, merged last
+    {
+        const dictionary& props =
+            subDictOf(sph, "properties", sphSystem::propertyNames, true);
+        for (const word& key : setFromCollision)
+        {
+            if (props.csearchScoped(key, keyType::LITERAL).found())
+            {
+                FatalIOErrorInFunction(props)
+                    << "entry '" << key << "' in " << props.name()
+                    << " is set from the collisionDict (liquid, sph/alpha,"
+                    << " sph/soundSpeed(Factor), sph/surfaceTension):"
+                    << " give it there" << exit(FatalIOError);
+            }
+        }
+        sphProperties = props;
     }
 
     dx = Ds/2/cellsPerRadius;

@@ -22,11 +22,13 @@ Description
         writeInterval   5e-5;
         vof { cellsPerRadius 15; wedgeAngle 5; maxCo 0.3; domain (6 3.5 3.5); }
         sph { particlesPerDrop 2000; soundSpeedFactor 10; alpha 0.05; maxCo 0.3;
-              domain (20 4 4); surfaceTension pairwiseForce; }
+              domain (20 4 4); surfaceTension pairwiseForce;
+              properties { kernel wendlandC2; hByDx 1.6; XSPH { epsilon 0; } } }
     \endverbatim
     (the vof and sph entries are optional; soundSpeed [m/s] replaces
     soundSpeedFactor; surfaceTension, a model of the solver's, replaces the
-    template's csf). Domains are half-lengths in radii of the larger drop;
+    template's csf; properties, entries of sphProperties merged into the
+    template's, may not set what the collisionDict sets). Domains are half-lengths in radii of the larger drop;
     the SPH one defaults to sphBound() and may not be smaller. An entry may carry its units, e.g. rho [kg/m^3] 998,
     which are checked. Unknown entries are errors, so that a misspelt one is
     not silently left at its default; values of one's own belong in a
@@ -64,6 +66,9 @@ struct collisionSetup
         scalar c0, sphAlpha, sphMaxCo;
         word sphSurfaceTension;
         vector sphDomain;
+
+        //- Entries merged into the generated sphProperties (sph/properties)
+        dictionary sphProperties;
 
     // Derived
 

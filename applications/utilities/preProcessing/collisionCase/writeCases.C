@@ -85,6 +85,7 @@ void Foam::writeSphCase
         );
     }
     tmpl::set(props, "viscosity/mu", tmpl::tokens(c.mu));
+    props.merge(c.sphProperties);
     tmpl::write(dir/"constant/sphProperties", props, source);
 
     // A box that holds the drops until the end whatever the outcome
