@@ -28,9 +28,10 @@ Description
     (the vof and sph entries are optional; soundSpeed [m/s] replaces
     soundSpeedFactor; surfaceTension, a model of the solver's, replaces the
     template's csf; properties, entries of sphProperties merged into the
-    template's, may not set what the collisionDict sets). Domains are half-lengths in radii of the larger drop;
-    the SPH one defaults to sphBound() and may not be smaller. An entry may carry its units, e.g. rho [kg/m^3] 998,
-    which are checked. Unknown entries are errors, so that a misspelt one is
+    template's, may not set what the collisionDict sets). Domains are
+    half-lengths in radii of the larger drop; the SPH one defaults to
+    sphBound() and may not be smaller. An entry may carry its units, e.g.
+    rho [kg/m^3] 998, which are checked. Unknown entries are errors, so that a misspelt one is
     not silently left at its default; values of one's own belong in a
     sub-dictionary 'variables' (referenced as $variables.name).
 
