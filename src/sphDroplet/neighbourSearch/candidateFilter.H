@@ -13,8 +13,9 @@ Description
     with the same r2, bit for bit: a portable one, and one with AVX-512
     (eight candidates at a time, the positions loaded as stored and
     compressed in registers), chosen once when the library loads if the
-    processor has AVX-512F and VL. SPH_CANDIDATE_FILTER=portable in the
-    environment selects the portable one (for measurements).
+    processor has AVX-512F and VL. With it, cellLinkedList's gathers are
+    compiled for AVX-512 as well. SPH_CANDIDATE_FILTER=portable in the
+    environment selects the portable filter and gathers (for measurements).
 
 SourceFiles
     candidateFilter.C
@@ -26,6 +27,15 @@ SourceFiles
 
 #include "vector.H"
 #include "label.H"
+
+// Compiles a function for AVX-512 F and VL. The project compiles with
+// -ffp-contract=off (etc/bashrc), so that such a function's arithmetic is
+// the baseline's, bit for bit: no fused multiply-adds
+#if defined(__x86_64__) && defined(__GNUC__)
+#define SPH_TARGET_AVX512 __attribute__((target("avx512f,avx512vl")))
+#else
+#define SPH_TARGET_AVX512
+#endif
 
 namespace Foam
 {

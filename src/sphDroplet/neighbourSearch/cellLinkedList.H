@@ -136,9 +136,29 @@ public:
 
 private:
 
-        //- Gather for the particles of cell (ix, iy, iz)
+        //- gather() on all threads, compiled for the baseline processor
         template<class Gather>
-        inline void visitCell
+        void gatherRows
+        (
+            const vectorField& x,
+            const scalar r2Max,
+            const Gather& g
+        ) const;
+
+        //- The same compiled for AVX-512, where the candidate filter is
+        //  (the same operations, but 32 registers hold a particle's sums)
+        template<class Gather>
+        SPH_TARGET_AVX512 void gatherRowsAvx512
+        (
+            const vectorField& x,
+            const scalar r2Max,
+            const Gather& g
+        ) const;
+
+        //- Gather for the particles of cell (ix, iy, iz), inlined into
+        //  each gather so that it is compiled for that gather's processor
+        template<class Gather>
+        inline __attribute__((always_inline)) void visitCell
         (
             const label ix,
             const label iy,
@@ -272,19 +292,55 @@ void Foam::cellLinkedList::gather
     const Gather& g
 ) const
 {
-    const label nyz = ny_*nz_;
-
-    #pragma omp parallel for schedule(dynamic, 4)
-    for (label yz = 0; yz < nyz; ++yz)
+    if (candidateFilter::selected == &candidateFilter::avx512)
     {
-        const label iy = yz % ny_;
-        const label iz = yz / ny_;
-        for (label ix = 0; ix < nx_; ++ix)
-        {
-            visitCell(ix, iy, iz, x, r2Max, g);
-        }
+        gatherRowsAvx512(x, r2Max, g);
+    }
+    else
+    {
+        gatherRows(x, r2Max, g);
     }
 }
+
+
+// The rows of cells (iy, iz), x rows whole, on all threads
+#define SPH_GATHER_ROWS                                                       \
+    const label nyz = ny_*nz_;                                                \
+    _Pragma("omp parallel for schedule(dynamic, 4)")                          \
+    for (label yz = 0; yz < nyz; ++yz)                                        \
+    {                                                                         \
+        const label iy = yz % ny_;                                            \
+        const label iz = yz / ny_;                                            \
+        for (label ix = 0; ix < nx_; ++ix)                                    \
+        {                                                                     \
+            visitCell(ix, iy, iz, x, r2Max, g);                               \
+        }                                                                     \
+    }
+
+template<class Gather>
+void Foam::cellLinkedList::gatherRows
+(
+    const vectorField& x,
+    const scalar r2Max,
+    const Gather& g
+) const
+{
+    SPH_GATHER_ROWS
+}
+
+
+template<class Gather>
+SPH_TARGET_AVX512 void Foam::cellLinkedList::gatherRowsAvx512
+(
+    const vectorField& x,
+    const scalar r2Max,
+    const Gather& g
+) const
+{
+    SPH_GATHER_ROWS
+}
+
+#undef SPH_GATHER_ROWS
 
 
 template<class Gather>

@@ -2,7 +2,7 @@
 #include "sphDictionaryCheck.H"
 #include "sphOperators.H"
 
-#include <vector>
+#include "alignedAllocator.H"
 
 Foam::particleShifting::particleShifting(const dictionary& sphDict)
 :
@@ -130,7 +130,7 @@ void Foam::particleShifting::shift
 
     if (fieldCorrection_)
     {
-        std::vector<fieldData> fd(n);
+        alignedVector<fieldData> fd(n);
         #pragma omp parallel for schedule(static)
         for (label j = 0; j < n; ++j)
         {

@@ -1,5 +1,5 @@
 // The fused rate loop of Foam::fusedRateLoop, compiled for each term type
-#include <vector>
+#include "alignedAllocator.H"
 
 //- What the loop needs of particle j, packed in one cache line
 struct alignas(64) Foam::fusedRateLoop::pairData
@@ -35,7 +35,7 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
     const scalarField& c = cloud_.c;
     const scalarField& m = cloud_.mass;
 
-    std::vector<pairData> pd(n);
+    alignedVector<pairData> pd(n);
     #pragma omp parallel for schedule(static)
     for (label j = 0; j < n; ++j)
     {

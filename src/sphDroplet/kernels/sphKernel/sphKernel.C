@@ -11,8 +11,7 @@ namespace Foam
 Foam::sphKernel::sphKernel(const scalar h)
 :
     h_(h),
-    tableW_(),
-    tableF_(),
+    table_(),
     rSupport2_(0),
     tableScale_(0),
     halfSpaceColour_()
@@ -25,18 +24,23 @@ void Foam::sphKernel::buildTable()
     rSupport2_ = rs*rs;
     tableScale_ = nTable_/rs;
 
-    tableW_.setSize(nTable_ + 2);
-    tableF_.setSize(nTable_ + 2);
-
-    forAll(tableW_, k)
+    scalarList tW(nTable_ + 2);
+    scalarList tF(nTable_ + 2);
+    forAll(tW, k)
     {
         const scalar r = min(k, nTable_)/tableScale_;
-        tableW_[k] = (k >= nTable_) ? 0 : W(r);
+        tW[k] = (k >= nTable_) ? 0 : W(r);
 
         // F = (1/r) dW/dr is finite at r = 0 for smooth kernels: use the
         // limit from a small radius
         const scalar rr = max(r, 1e-6*h_);
-        tableF_[k] = (k >= nTable_) ? 0 : dWdr(rr)/rr;
+        tF[k] = (k >= nTable_) ? 0 : dWdr(rr)/rr;
+    }
+
+    table_.resize(nTable_ + 1);
+    for (label k = 0; k <= nTable_; ++k)
+    {
+        table_[k] = tableEntry{tW[k], tF[k], tW[k+1] - tW[k], tF[k+1] - tF[k]};
     }
 
     buildHalfSpaceTable();

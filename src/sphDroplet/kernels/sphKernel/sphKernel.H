@@ -34,6 +34,7 @@ SourceFiles
 #include "scalarList.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "alignedAllocator.H"
 #include <cmath>
 
 namespace Foam
@@ -49,9 +50,15 @@ class sphKernel
         //- Number of table intervals
         static const label nTable_ = 16384;
 
-        //- Tables of W and F = (1/r) dW/dr, uniform in r
-        scalarList tableW_;
-        scalarList tableF_;
+        //- Interval k of the tables of W and F = (1/r) dW/dr, uniform in
+        //  r: the values at its start and their increments over it, in
+        //  one record so that a look-up touches one cache line
+        struct alignas(32) tableEntry
+        {
+            scalar W, F, dW, dF;
+        };
+
+        alignedVector<tableEntry> table_;
 
         //- rSupport^2, and nTable/rSupport
         scalar rSupport2_;
@@ -151,8 +158,9 @@ public:
                 return;
             }
             const scalar t = s - k;
-            W = tableW_[k] + t*(tableW_[k+1] - tableW_[k]);
-            F = tableF_[k] + t*(tableF_[k+1] - tableF_[k]);
+            const tableEntry& e = table_[k];
+            W = e.W + t*e.dW;
+            F = e.F + t*e.dF;
         }
 
         //- Tabulated W only

@@ -39,7 +39,7 @@ SourceFiles
 #include "cellLinkedList.H"
 #include "sphKernel.H"
 #include "sphPairTerm.H"
-#include <vector>
+#include "alignedAllocator.H"
 
 namespace Foam
 {
@@ -55,7 +55,7 @@ class csfTerm
         scalar nx, ny, nz, V;
     };
 
-    std::vector<normalData> nd_;
+    alignedVector<normalData> nd_;
 
     //- The colour and its gradient that the force uses; with lagged
     //  normals the loop writes the present ones over them, particle by
