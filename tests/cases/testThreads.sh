@@ -4,7 +4,8 @@
 # not depend on the thread count (checked bit for bit). Twice: the small
 # collision as it is, and with the models of the validation cases (csf with
 # depthCorrection, Morris viscosity, particle shifting) for a few dozen
-# steps.
+# steps. Where the processor has AVX-512, the loops compiled for it equal
+# the portable ones too (SPH_CANDIDATE_FILTER=portable), bit for bit.
 . "$(dirname "$0")/common.sh"
 
 S=constant/sphProperties
@@ -29,13 +30,15 @@ setUp()
     esac > /dev/null || fail "$2: set up $dir"
 }
 
-# runThreads <variant> <n>: the variant's case run on n threads
+# runThreads <variant> <n> [filter]: the variant's case run on n threads
+# (with SPH_CANDIDATE_FILTER=filter)
 runThreads()
 {
     local dir
-    dir=$(newCase "threads$2_$1") || exit 1
+    dir=$(newCase "threads$2_$1${3:-}") || exit 1
     setUp "$dir" "$1"
-    (cd "$dir" && sphDropletFoam -threads "$2" > log.sphDropletFoam 2>&1) \
+    (cd "$dir" && SPH_CANDIDATE_FILTER="${3:-}" sphDropletFoam -threads "$2" \
+        > log.sphDropletFoam 2>&1) \
         || fail "$1: run on $2 threads"
     grep -q "Threads: $2" "$dir/log.sphDropletFoam" \
         || fail "thread count not logged"
@@ -51,4 +54,15 @@ do
     sameCloud "$serial/$endTime" "$threaded/$endTime" \
         || fail "$variant: the threaded run differs from the serial one"
     pass "$variant: 2 threads equal 1 thread"
+    if grep -q "neighbour filter: avx512" "$threaded/log.sphDropletFoam"
+    then
+        portable=$(runThreads "$variant" 2 portable) || exit 1
+        grep -q "neighbour filter: portable" "$portable/log.sphDropletFoam" \
+            || fail "$variant: SPH_CANDIDATE_FILTER=portable not taken"
+        sameCloud "$threaded/$endTime" "$portable/$endTime" \
+            || fail "$variant: the AVX-512 loops differ from the portable ones"
+        pass "$variant: the AVX-512 loops equal the portable ones"
+    else
+        echo "$variant: no AVX-512 on this processor, the portable loops only"
+    fi
 done
