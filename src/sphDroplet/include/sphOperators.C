@@ -3,7 +3,9 @@
 namespace
 {
 
-//- The colour and its gradient of particle i, summed in registers
+//- The colour and its gradient of particle i, summed in registers (in
+//  packs: the lanes and their order are csfTerm's, so that the rate loop's
+//  sums with lagged normals are these bit for bit)
 struct colourGather
 {
     const Foam::scalar* __restrict__ V;
@@ -16,34 +18,40 @@ struct colourGather
     {
         const Foam::scalar* __restrict__ V;
         const Foam::sphKernel& kernel;
-        Foam::scalar c, gx, gy, gz;
+        Foam::scalarPack c, gx, gy, gz;
 
-        inline void add
-        (
-            const Foam::label j,
-            const Foam::vector& rij,
-            const Foam::scalar r2
-        )
+        SPH_INLINE void addPack(const Foam::pairPack& p)
         {
-            Foam::scalar W, F;
-            kernel.WF(r2, W, F);
-            c += V[j]*W;
-            const Foam::scalar s = V[j]*F;
-            gx += s*rij.x();
-            gy += s*rij.y();
-            gz += s*rij.z();
+            const Foam::scalarPack zero = {};
+            Foam::scalarPack W, F;
+            kernel.WF(p.r2, W, F);
+            W = Foam::select(p.valid, W, zero);
+            F = Foam::select(p.valid, F, zero);
+            Foam::scalarPack Vj = zero;
+            for (int l = 0; l < Foam::packWidth; ++l)
+            {
+                Vj[l] = V[p.j[l]];
+            }
+            c += Vj*W;
+            gx += Vj*F*p.rx;
+            gy += Vj*F*p.ry;
+            gz += Vj*F*p.rz;
         }
     };
 
     accumulator begin(const Foam::label i) const
     {
-        return accumulator{V, kernel, V[i]*W0, 0, 0, 0};
+        const Foam::scalarPack zero = {};
+        return accumulator{V, kernel, Foam::firstLane(V[i]*W0), zero, zero, zero};
     }
 
     void end(const Foam::label i, const accumulator& a) const
     {
-        c[i] = a.c;
-        gradC[i] = Foam::vector(a.gx, a.gy, a.gz);
+        c[i] = Foam::sumLanes(a.c);
+        gradC[i] = Foam::vector
+        (
+            Foam::sumLanes(a.gx), Foam::sumLanes(a.gy), Foam::sumLanes(a.gz)
+        );
     }
 };
 
@@ -62,7 +70,7 @@ void Foam::sphTools::colourAndGradient
 {
     c.setSize(x.size());
     gradC.setSize(x.size());
-    neighbours.gather
+    neighbours.gatherPacks
     (
         x,
         kernel.rSupport2(),

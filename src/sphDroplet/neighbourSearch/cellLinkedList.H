@@ -15,10 +15,12 @@ Description
 
     The visit is a gather: the operator writes to particle i only, so the
     loop runs on all threads without races, and its result does not depend
-    on the thread count.
+    on the thread count. gatherPacks() hands a particle's neighbours over
+    in packs of 8 (scalarPack.H), for loops that sum 8 pairs at once.
 
 SourceFiles
     cellLinkedList.C
+    cellLinkedListI.H
 
 \*---------------------------------------------------------------------------*/
 
@@ -29,7 +31,9 @@ SourceFiles
 #include "labelList.H"
 #include "point.H"
 #include "candidateFilter.H"
+#include "scalarPack.H"
 #include <vector>
+#include <type_traits>
 
 namespace Foam
 {
@@ -104,6 +108,16 @@ public:
             const Gather& g
         ) const;
 
+        //- The same with the neighbours in packs of 8 (scalarPack.H):
+        //  acc.addPack(pack) for each 8 neighbours j, the last pack padded
+        template<class Gather>
+        void gatherPacks
+        (
+            const vectorField& x,
+            const scalar r2Max,
+            const Gather& g
+        ) const;
+
         //- The same, in one thread
         template<class Gather>
         void gatherSerial
@@ -137,7 +151,7 @@ public:
 private:
 
         //- gather() on all threads, compiled for the baseline processor
-        template<class Gather>
+        template<bool Packs, class Gather>
         void gatherRows
         (
             const vectorField& x,
@@ -147,7 +161,7 @@ private:
 
         //- The same compiled for AVX-512, where the candidate filter is
         //  (the same operations, but 32 registers hold a particle's sums)
-        template<class Gather>
+        template<bool Packs, class Gather>
         SPH_TARGET_AVX512 void gatherRowsAvx512
         (
             const vectorField& x,
@@ -157,7 +171,7 @@ private:
 
         //- Gather for the particles of cell (ix, iy, iz), inlined into
         //  each gather so that it is compiled for that gather's processor
-        template<class Gather>
+        template<bool Packs, class Gather>
         inline __attribute__((always_inline)) void visitCell
         (
             const label ix,
@@ -167,6 +181,32 @@ private:
             const scalar r2Max,
             const Gather& g
         ) const;
+
+        //- The neighbours 0..k-1 to acc.add one by one, or (true_type)
+        //  in packs to acc.addPack (the buffers hold 8 entries more)
+        template<class Accumulator>
+        static inline __attribute__((always_inline)) void addNeighbours
+        (
+            Accumulator& acc,
+            const vector* __restrict__ xp,
+            const label i,
+            const label k,
+            label* __restrict__ nb,
+            scalar* __restrict__ nr2,
+            std::false_type
+        );
+
+        template<class Accumulator>
+        static inline __attribute__((always_inline)) void addNeighbours
+        (
+            Accumulator& acc,
+            const vector* __restrict__ xp,
+            const label i,
+            const label k,
+            label* __restrict__ nb,
+            scalar* __restrict__ nr2,
+            std::true_type
+        );
 
         //- Adapter of a pair operator to a gather
         template<class Op>
@@ -198,193 +238,6 @@ private:
 } // End namespace Foam
 
 
-// * * * * * * * * * * * * * * * Template functions * * * * * * * * * * * * * //
-
-template<class Gather>
-inline void Foam::cellLinkedList::visitCell
-(
-    const label ix,
-    const label iy,
-    const label iz,
-    const vectorField& x,
-    const scalar r2Max,
-    const Gather& g
-) const
-{
-    const label c = ix + nx_*(iy + ny_*iz);
-    const label iBegin = cellStart_[c];
-    const label iEnd = cellStart_[c+1];
-    if (iBegin == iEnd)
-    {
-        return;
-    }
-
-    // Contiguous particle ranges of the surrounding cells
-    label rBegin[maxRanges_], rEnd[maxRanges_];
-    label nRanges = 0;
-    for (label dz = -reach_; dz <= reach_; ++dz)
-    {
-        const label kz = iz + dz;
-        if (kz < 0 || kz >= nz_) continue;
-        for (label dy = -reach_; dy <= reach_; ++dy)
-        {
-            const label ky = iy + dy;
-            if (ky < 0 || ky >= ny_) continue;
-
-            // Cells dx = -reach..reach are adjacent in memory: one range
-            const label kx0 = max(ix - reach_, label(0));
-            const label kx1 = min(ix + reach_, nx_ - 1);
-            const label c0 = kx0 + nx_*(ky + ny_*kz);
-            const label c1 = kx1 + nx_*(ky + ny_*kz);
-            if (cellStart_[c0] < cellStart_[c1+1])
-            {
-                rBegin[nRanges] = cellStart_[c0];
-                rEnd[nRanges] = cellStart_[c1+1];
-                ++nRanges;
-            }
-        }
-    }
-
-    label nCandidates = 0;
-    for (label r = 0; r < nRanges; ++r)
-    {
-        nCandidates += rEnd[r] - rBegin[r];
-    }
-
-    // Per-thread buffers of the neighbours of one particle (the filter may
-    // write 8 entries past the last)
-    thread_local std::vector<label> nbr;
-    thread_local std::vector<scalar> nbrR2;
-    if (label(nbr.size()) < nCandidates + 8)
-    {
-        nbr.resize(2*nCandidates + 8);
-        nbrR2.resize(2*nCandidates + 8);
-    }
-    label* __restrict__ nb = nbr.data();
-    scalar* __restrict__ nr2 = nbrR2.data();
-
-    const vector* __restrict__ xp = x.cdata();
-
-    for (label i = iBegin; i < iEnd; ++i)
-    {
-        const scalar xi = xp[i].x(), yi = xp[i].y(), zi = xp[i].z();
-        const label k = candidateFilter::selected
-        (
-            xp[i], i, xp, rBegin, rEnd, nRanges, r2Max, nb, nr2
-        );
-
-        auto acc = g.begin(i);
-        for (label n = 0; n < k; ++n)
-        {
-            const label j = nb[n];
-            acc.add(j, vector(xi - xp[j].x(), yi - xp[j].y(), zi - xp[j].z()), nr2[n]);
-        }
-        g.end(i, acc);
-    }
-}
-
-
-template<class Gather>
-void Foam::cellLinkedList::gather
-(
-    const vectorField& x,
-    const scalar r2Max,
-    const Gather& g
-) const
-{
-    if (candidateFilter::selected == &candidateFilter::avx512)
-    {
-        gatherRowsAvx512(x, r2Max, g);
-    }
-    else
-    {
-        gatherRows(x, r2Max, g);
-    }
-}
-
-
-// The rows of cells (iy, iz), x rows whole, on all threads
-#define SPH_GATHER_ROWS                                                       \
-    const label nyz = ny_*nz_;                                                \
-    _Pragma("omp parallel for schedule(dynamic, 4)")                          \
-    for (label yz = 0; yz < nyz; ++yz)                                        \
-    {                                                                         \
-        const label iy = yz % ny_;                                            \
-        const label iz = yz / ny_;                                            \
-        for (label ix = 0; ix < nx_; ++ix)                                    \
-        {                                                                     \
-            visitCell(ix, iy, iz, x, r2Max, g);                               \
-        }                                                                     \
-    }
-
-template<class Gather>
-void Foam::cellLinkedList::gatherRows
-(
-    const vectorField& x,
-    const scalar r2Max,
-    const Gather& g
-) const
-{
-    SPH_GATHER_ROWS
-}
-
-
-template<class Gather>
-SPH_TARGET_AVX512 void Foam::cellLinkedList::gatherRowsAvx512
-(
-    const vectorField& x,
-    const scalar r2Max,
-    const Gather& g
-) const
-{
-    SPH_GATHER_ROWS
-}
-
-#undef SPH_GATHER_ROWS
-
-
-template<class Gather>
-void Foam::cellLinkedList::gatherSerial
-(
-    const vectorField& x,
-    const scalar r2Max,
-    const Gather& g
-) const
-{
-    for (label iz = 0; iz < nz_; ++iz)
-    {
-        for (label iy = 0; iy < ny_; ++iy)
-        {
-            for (label ix = 0; ix < nx_; ++ix)
-            {
-                visitCell(ix, iy, iz, x, r2Max, g);
-            }
-        }
-    }
-}
-
-
-template<class Op>
-void Foam::cellLinkedList::forEachNeighbour
-(
-    const vectorField& x,
-    const scalar r2Max,
-    const Op& op
-) const
-{
-    gather(x, r2Max, pairGather<Op>{op});
-}
-
-
-template<class Op>
-void Foam::cellLinkedList::forEachNeighbourSerial
-(
-    const vectorField& x,
-    const scalar r2Max,
-    const Op& op
-) const
-{
-    gatherSerial(x, r2Max, pairGather<Op>{op});
-}
+#include "cellLinkedListI.H"
 
 #endif

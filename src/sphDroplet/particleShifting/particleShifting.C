@@ -39,7 +39,7 @@ struct alignas(64) fieldData
 };
 
 //- dx_i . grad f_i = sum_j V_j (f_j - f_i) dx_i . grad_i W_ij for U, rho
-//  and e, summed in registers
+//  and e, summed in registers (packs of 8 neighbours)
 struct correctionGather
 {
     const fieldData* __restrict__ fd;
@@ -55,37 +55,45 @@ struct correctionGather
         const fieldData& fi;
         const Foam::vector dxi;
         const Foam::sphKernel& kernel;
-        Foam::scalar ux, uy, uz, rho, e;
+        Foam::scalarPack ux, uy, uz, rho, e;
 
-        inline void add
-        (
-            const Foam::label j,
-            const Foam::vector& rij,
-            const Foam::scalar r2
-        )
+        SPH_INLINE void addPack(const Foam::pairPack& p)
         {
-            Foam::scalar W, F;
-            kernel.WF(r2, W, F);
-            const fieldData& fj = fd[j];
-            const Foam::scalar s = fj.V*F*(dxi & rij);
-            ux += s*(fj.ux - fi.ux);
-            uy += s*(fj.uy - fi.uy);
-            uz += s*(fj.uz - fi.uz);
-            rho += s*(fj.rho - fi.rho);
-            e += s*(fj.e - fi.e);
+            const Foam::scalarPack zero = {};
+            Foam::scalarPack W, F;
+            kernel.WF(p.r2, W, F);
+            F = Foam::select(p.valid, F, zero);
+            const Foam::scalar* rec[Foam::packWidth];
+            for (int l = 0; l < Foam::packWidth; ++l)
+            {
+                rec[l] = &fd[p.j[l]].ux;
+            }
+            Foam::scalarPack fj[8];
+            Foam::transposeRecords8(rec, fj);
+            const Foam::scalarPack s =
+                fj[5]*F*(dxi.x()*p.rx + dxi.y()*p.ry + dxi.z()*p.rz);
+            ux += s*(fj[0] - fi.ux);
+            uy += s*(fj[1] - fi.uy);
+            uz += s*(fj[2] - fi.uz);
+            rho += s*(fj[3] - fi.rho);
+            e += s*(fj[4] - fi.e);
         }
     };
 
     accumulator begin(const Foam::label i) const
     {
-        return accumulator{fd, fd[i], dx[i], kernel, 0, 0, 0, 0, 0};
+        const Foam::scalarPack zero = {};
+        return accumulator{fd, fd[i], dx[i], kernel, zero, zero, zero, zero, zero};
     }
 
     void end(const Foam::label i, const accumulator& a) const
     {
-        dU[i] = Foam::vector(a.ux, a.uy, a.uz);
-        dRho[i] = a.rho;
-        dE[i] = a.e;
+        dU[i] = Foam::vector
+        (
+            Foam::sumLanes(a.ux), Foam::sumLanes(a.uy), Foam::sumLanes(a.uz)
+        );
+        dRho[i] = Foam::sumLanes(a.rho);
+        dE[i] = Foam::sumLanes(a.e);
     }
 };
 
@@ -140,7 +148,7 @@ void Foam::particleShifting::shift
         }
         vectorField dU(n);
         scalarField dRho(n), dE(n);
-        neighbours.gather
+        neighbours.gatherPacks
         (
             cloud.x,
             kernel.rSupport2(),

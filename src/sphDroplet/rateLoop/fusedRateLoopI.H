@@ -58,7 +58,8 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
     scalarField& nd = cloud_.n;
     labelList nNeigh(n);
 
-    // Sums of particle i, kept in registers over its neighbours
+    // Sums of particle i, kept in registers over its neighbours: each lane
+    // of a pack sums every 8th neighbour, and end() adds the lanes
     struct accumulator
     {
         const pairData& di;
@@ -66,9 +67,9 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
         const pairData* __restrict__ pdp;
         const Term& term;
         scalar h, eta2, halfEps, alpha, beta, twoMu, xiMu;
-        scalar ax, ay, az;
-        scalar de, drho, nsum;
-        scalar xx, xy, xz;
+        scalarPack ax, ay, az;
+        scalarPack de, drho, nsum;
+        scalarPack xx, xy, xz;
         label count;
         typename Term::accumulator t;
 
@@ -86,54 +87,77 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
             di(di), kernel(kernel), pdp(pdp), term(term),
             h(h), eta2(eta2), halfEps(halfEps), alpha(alpha), beta(beta),
             twoMu(twoMu), xiMu(xiMu),
-            ax(0), ay(0), az(0), de(0), drho(0), nsum(0),
-            xx(0), xy(0), xz(0), count(0),
+            ax(), ay(), az(), de(), drho(), nsum(),
+            xx(), xy(), xz(), count(0),
             t(term.begin(i))
         {}
 
-        inline void add(const label j, const vector& rij, const scalar r2)
+        SPH_INLINE void addPack(const pairPack& p)
         {
-            const pairData& dj = pdp[j];
-            scalar W, F;
-            kernel.WF(r2, W, F);
+            const scalarPack zero = {};
+            scalarPack W, F;
+            kernel.WF(p.r2, W, F);
+            W = select(p.valid, W, zero);
+            F = select(p.valid, F, zero);
 
-            const scalar vx = di.ux - dj.ux;
-            const scalar vy = di.uy - dj.uy;
-            const scalar vz = di.uz - dj.uz;
-            const scalar vr = vx*rij.x() + vy*rij.y() + vz*rij.z();
+            // The 8 neighbours' records, one cache line each, transposed
+            // into a pack per entry
+            const scalar* rec[packWidth];
+            for (int l = 0; l < packWidth; ++l)
+            {
+                rec[l] = &pdp[p.j[l]].ux;
+            }
+            scalarPack dj[8];
+            transposeRecords8(rec, dj);
+            const scalarPack& ujx = dj[0];
+            const scalarPack& ujy = dj[1];
+            const scalarPack& ujz = dj[2];
+            const scalarPack& rhoj = dj[3];
+            const scalarPack& pTermj = dj[4];
+            const scalarPack& cj = dj[5];
+            const scalarPack& mj = dj[6];
+            const scalarPack& invRhoj = dj[7];
+            const scalarPack& rx = p.rx;
+            const scalarPack& ry = p.ry;
+            const scalarPack& rz = p.rz;
 
-            // Pressure coefficient: eq. (11) or eq. (16); the divisions
-            // are the costly operations of a pair, so 1/rho is packed and
-            // 1/(r^2 + eta^2) taken once for the viscous terms
-            const scalar invRhoij = di.invRho*dj.invRho;
-            scalar Pij =
+            const scalarPack vx = di.ux - ujx;
+            const scalarPack vy = di.uy - ujy;
+            const scalarPack vz = di.uz - ujz;
+            const scalarPack vr = vx*rx + vy*ry + vz*rz;
+
+            // Pressure coefficient: eq. (11) or eq. (16); 1/rho is packed
+            // and 1/(r^2 + eta^2) taken once for the viscous terms
+            const scalarPack invRhoij = di.invRho*invRhoj;
+            scalarPack Pij =
                 Continuity
-              ? (di.pTerm + dj.pTerm)*invRhoij
-              : di.pTerm + dj.pTerm;
-            const scalar invR2 =
-                (Viscous || twoMu > 0 || xiMu > 0) ? 1/(r2 + eta2) : 0;
-            const scalar invRhoBar =
-                (Viscous || XSPH) ? 2/(di.rho + dj.rho) : 0;
+              ? (di.pTerm + pTermj)*invRhoij
+              : di.pTerm + pTermj;
+            const scalarPack invR2 = 1/(p.r2 + eta2);
+            const scalarPack invRhoBar = 2/(di.rho + rhoj);
 
             // Monaghan's artificial viscosity, for approaching pairs
-            if (Viscous && vr < 0)
+            if (Viscous)
             {
-                const scalar mu = h*vr*invR2;
-                Pij +=
-                    (-alpha*0.5*(di.c + dj.c)*mu + beta*mu*mu)
-                   *invRhoBar;
+                const scalarPack mu = h*vr*invR2;
+                Pij += select
+                (
+                    vr < 0,
+                    (-alpha*0.5*(di.c + cj)*mu + beta*mu*mu)*invRhoBar,
+                    zero
+                );
             }
 
-            const scalar coef = dj.m*Pij*F;
-            ax -= coef*rij.x();
-            ay -= coef*rij.y();
-            az -= coef*rij.z();
+            const scalarPack coef = mj*Pij*F;
+            ax -= coef*rx;
+            ay -= coef*ry;
+            az -= coef*rz;
             de += 0.5*coef*vr;
 
             // Morris et al. (1997) laminar viscosity and its heat
             if (twoMu > 0)
             {
-                const scalar cv = dj.m*twoMu*invRhoij*F*r2*invR2;
+                const scalarPack cv = mj*twoMu*invRhoij*F*p.r2*invR2;
                 ax += cv*vx;
                 ay += cv*vy;
                 az += cv*vz;
@@ -144,27 +168,27 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
             // its heat
             if (xiMu > 0)
             {
-                const scalar cm = dj.m*xiMu*invRhoij*vr*invR2*F;
-                ax += cm*rij.x();
-                ay += cm*rij.y();
-                az += cm*rij.z();
+                const scalarPack cm = mj*xiMu*invRhoij*vr*invR2*F;
+                ax += cm*rx;
+                ay += cm*ry;
+                az += cm*rz;
                 de -= 0.5*cm*vr;
             }
 
             if (Continuity)
             {
-                drho += dj.m*dj.invRho*F*vr;
+                drho += mj*invRhoj*F*vr;
                 nsum += W;
             }
             if (XSPH)
             {
-                const scalar w = halfEps*dj.m*invRhoBar*W;
+                const scalarPack w = halfEps*mj*invRhoBar*W;
                 xx -= w*vx;
                 xy -= w*vy;
                 xz -= w*vz;
             }
-            term.add(t, j, W, F, rij);
-            ++count;
+            term.addPack(t, p, W, F);
+            count += p.n;
         }
     };
 
@@ -192,24 +216,24 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
 
         void end(const label i, const accumulator& a) const
         {
-            dUdt[i] = vector(a.ax, a.ay, a.az);
+            dUdt[i] = vector(sumLanes(a.ax), sumLanes(a.ay), sumLanes(a.az));
             term.end(i, a.t, pdp[i].rho, dUdt[i]);
-            dedt[i] = a.de;
+            dedt[i] = sumLanes(a.de);
             if (Continuity)
             {
-                drhodt[i] = pdp[i].rho*a.drho;
-                nd[i] = W0 + a.nsum;
+                drhodt[i] = pdp[i].rho*sumLanes(a.drho);
+                nd[i] = W0 + sumLanes(a.nsum);
             }
             else
             {
                 drhodt[i] = 0;
             }
-            dxXSPH[i] = vector(a.xx, a.xy, a.xz);
+            dxXSPH[i] = vector(sumLanes(a.xx), sumLanes(a.xy), sumLanes(a.xz));
             nNeigh[i] = a.count;
         }
     };
 
-    neighbours_.gather
+    neighbours_.gatherPacks
     (
         cloud_.x,
         kernel.rSupport2(),

@@ -14,7 +14,10 @@ Description
         void add(acc, j, W, F, x_ij)              one neighbour j
         void end(i, acc, rho_i, dUdt_i)           what it adds to dUdt_i
 
-    and derives from sphPairTermOf<itself>. The loop is a template compiled
+    and derives from sphPairTermOf<itself>. The loop hands the neighbours
+    over in packs of 8 (scalarPack.H); sphPairTermOf's addPack calls add
+    for each neighbour of a pack in turn, and a term may provide its own
+    addPack(acc, pack, W, F) that sums the lanes at once. The loop is a template compiled
     for each term type in the term's own translation unit (double dispatch
     through runIn), so a new term is one folder with its model, registered
     by name, and the loop and sphSystem are not edited.
@@ -55,6 +58,25 @@ public:
     {
         return loop.run(static_cast<const Derived&>(*this));
     }
+
+    //- The neighbours of a pack one by one, in their order
+    template<class Accumulator>
+    SPH_INLINE void addPack
+    (
+        Accumulator& a,
+        const pairPack& p,
+        const scalarPack W,
+        const scalarPack F
+    ) const
+    {
+        for (label l = 0; l < p.n; ++l)
+        {
+            static_cast<const Derived&>(*this).add
+            (
+                a, p.j[l], W[l], F[l], vector(p.rx[l], p.ry[l], p.rz[l])
+            );
+        }
+    }
 };
 
 
@@ -75,6 +97,15 @@ struct noPairTerm
         const scalar,
         const scalar,
         const vector&
+    ) const
+    {}
+
+    SPH_INLINE void addPack
+    (
+        accumulator&,
+        const pairPack&,
+        const scalarPack,
+        const scalarPack
     ) const
     {}
 
@@ -108,11 +139,15 @@ void gatherTerm
             const sphKernel& kernel;
             typename Term::accumulator a;
 
-            inline void add(const label j, const vector& rij, const scalar r2)
+            SPH_INLINE void addPack(const pairPack& p)
             {
-                scalar W, F;
-                kernel.WF(r2, W, F);
-                term.add(a, j, W, F, rij);
+                const scalarPack zero = {};
+                scalarPack W, F;
+                kernel.WF(p.r2, W, F);
+                term.addPack
+                (
+                    a, p, select(p.valid, W, zero), select(p.valid, F, zero)
+                );
             }
         };
 
@@ -127,7 +162,10 @@ void gatherTerm
         }
     };
 
-    neighbours.gather(x, kernel.rSupport2(), gather{term, kernel, rho, dUdt});
+    neighbours.gatherPacks
+    (
+        x, kernel.rSupport2(), gather{term, kernel, rho, dUdt}
+    );
 }
 
 } // End namespace Foam

@@ -35,6 +35,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "alignedAllocator.H"
+#include "scalarPack.H"
 #include <cmath>
 
 namespace Foam
@@ -161,6 +162,30 @@ public:
             const tableEntry& e = table_[k];
             W = e.W + t*e.dW;
             F = e.F + t*e.dF;
+        }
+
+        //- The same for a pack of r^2 (the last entry of the table is
+        //  zero, so k = nTable gives W = F = 0 as above)
+        SPH_INLINE void WF
+        (
+            const scalarPack r2,
+            scalarPack& W,
+            scalarPack& F
+        ) const
+        {
+            const scalarPack s = sqrtLanes(r2)*tableScale_;
+            labelPack k = __builtin_convertvector(s, labelPack);
+            k = k < nTable_ ? k : nTable_;
+            const scalarPack t = s - __builtin_convertvector(k, scalarPack);
+            const scalar* rec[packWidth];
+            for (int l = 0; l < packWidth; ++l)
+            {
+                rec[l] = &table_[k[l]].W;
+            }
+            scalarPack e[4] = {};
+            transposeRecords4(rec, e);
+            W = e[0] + t*e[2];
+            F = e[1] + t*e[3];
         }
 
         //- Tabulated W only

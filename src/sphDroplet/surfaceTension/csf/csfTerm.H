@@ -71,12 +71,14 @@ class csfTerm
 
 public:
 
+    //- Particle i's normal, and its sums in packs (a lane sums every 8th
+    //  neighbour)
     struct accumulator
     {
         scalar nx, ny, nz;
         bool valid;
-        scalar divN, wSum;
-        scalar c, gx, gy, gz;
+        scalarPack divN, wSum;
+        scalarPack c, gx, gy, gz;
     };
 
     csfTerm();
@@ -100,40 +102,47 @@ public:
     {
         const normalData& d = nd_[i];
         const bool valid = d.V > 0;
+        const scalarPack zero = {};
         return accumulator
         {
-            d.nx, d.ny, d.nz, valid, 0, valid ? d.V*W0_ : 0,
-            std::abs(d.V)*W0_, 0, 0, 0
+            d.nx, d.ny, d.nz, valid, zero, firstLane(valid ? d.V*W0_ : 0),
+            firstLane(std::abs(d.V)*W0_), zero, zero, zero
         };
     }
 
-    inline void add
+    SPH_INLINE void addPack
     (
         accumulator& a,
-        const label j,
-        const scalar W,
-        const scalar F,
-        const vector& rij
+        const pairPack& p,
+        const scalarPack W,
+        const scalarPack F
     ) const
     {
-        const normalData& d = nd_[j];
+        const scalar* rec[packWidth];
+        for (int l = 0; l < packWidth; ++l)
+        {
+            rec[l] = &nd_[p.j[l]].nx;
+        }
+        scalarPack d[4] = {};
+        transposeRecords4(rec, d);
+        const scalarPack zero = {};
         if (lagged_)
         {
-            const scalar V = std::abs(d.V);
+            const scalarPack V = select(d[3] < 0, -d[3], d[3]);
             a.c += V*W;
-            a.gx += V*F*rij.x();
-            a.gy += V*F*rij.y();
-            a.gz += V*F*rij.z();
+            a.gx += V*F*p.rx;
+            a.gy += V*F*p.ry;
+            a.gz += V*F*p.rz;
         }
         if (a.valid)
         {
             // Without a branch on j: an invalid neighbour adds zeros
-            const scalar V = max(d.V, scalar(0));
+            const scalarPack V = select(d[3] < 0, zero, d[3]);
             a.divN += V*F
                *(
-                    (d.nx - a.nx)*rij.x()
-                  + (d.ny - a.ny)*rij.y()
-                  + (d.nz - a.nz)*rij.z()
+                    (d[0] - a.nx)*p.rx
+                  + (d[1] - a.ny)*p.ry
+                  + (d[2] - a.nz)*p.rz
                 );
             a.wSum += V*W;
         }
@@ -147,9 +156,10 @@ public:
         vector& dUdt
     ) const
     {
-        if (a.valid && a.wSum > 0)
+        const scalar wSum = sumLanes(a.wSum);
+        if (a.valid && wSum > 0)
         {
-            scalar kappa = a.divN/a.wSum;
+            scalar kappa = sumLanes(a.divN)/wSum;
             if (depthCorrection_)
             {
                 kappa = surfaceCurvature(kappa, c_[i], *kernel_);
@@ -158,8 +168,8 @@ public:
         }
         if (lagged_)
         {
-            c_[i] = a.c;
-            gradC_[i] = vector(a.gx, a.gy, a.gz);
+            c_[i] = sumLanes(a.c);
+            gradC_[i] = vector(sumLanes(a.gx), sumLanes(a.gy), sumLanes(a.gz));
         }
     }
 
