@@ -11,8 +11,10 @@ Description
     Monaghan-Cleary-Gingold laminar viscosities with their heat, the
     continuity equation, XSPH, and a model's pair term (Foam::sphPairTerm),
     all from one kernel evaluation per pair, summed in registers for
-    particle i. The options are template parameters, so the inner loop has
-    no branch on them. It writes dUdt, drhodt, dedt, dxXSPH and (continuity)
+    particle i, 8 neighbours at a time (cellLinkedList::gatherPacks): each
+    lane of a pack sums every 8th neighbour and the lanes are added at the
+    end of the particle. The options are template parameters, so the inner
+    loop has no branch on them. It writes dUdt, drhodt, dedt, dxXSPH and (continuity)
     the number density n of the cloud.
 
 SourceFiles
@@ -26,6 +28,7 @@ SourceFiles
 #include "sphParticles.H"
 #include "sphKernel.H"
 #include "cellLinkedList.H"
+#include "alignedAllocator.H"
 
 namespace Foam
 {
@@ -44,9 +47,23 @@ public:
         scalar xsphEpsilon;
     };
 
-private:
+    //- What the loop needs of particle j, packed in one cache line
+    struct alignas(64) pairData
+    {
+        scalar ux, uy, uz;
+        scalar rho;
+        scalar pTerm;     // p (continuity) or p/rho^2 (number density)
+        scalar c;
+        scalar m;
+        scalar invRho;
+    };
 
-    struct pairData;
+    //- The packed data kept between evaluations by the loop's owner: at
+    //  1e6 particles it is 64 MB, whose allocation each step would cost
+    //  its zeroing and page faults
+    typedef alignedVector<pairData> workspace;
+
+private:
 
     sphParticles& cloud_;
     const scalar halfDt_;
@@ -54,6 +71,7 @@ private:
     const cellLinkedList& neighbours_;
     const sphKernel& kernel_;
     coefficients coeffs_;
+    workspace* workspace_;
 
     template<bool Continuity, bool Viscous, bool XSPH, class Term>
     label loop(const Term& term) const;
@@ -63,7 +81,7 @@ public:
     //- The loop over the cloud, sorted by the neighbour list, with the
     //  velocity predicted half a step ahead, U + halfDt dUdt (of the
     //  cloud's last rates), and the predicted density rho; p and c of the
-    //  cloud are set
+    //  cloud are set; the packed data in ws if given
     fusedRateLoop
     (
         sphParticles& cloud,
@@ -71,7 +89,8 @@ public:
         const scalarField& rho,
         const cellLinkedList& neighbours,
         const sphKernel& kernel,
-        const coefficients& coeffs
+        const coefficients& coeffs,
+        workspace* ws = nullptr
     )
     :
         cloud_(cloud),
@@ -79,7 +98,8 @@ public:
         rho_(rho),
         neighbours_(neighbours),
         kernel_(kernel),
-        coeffs_(coeffs)
+        coeffs_(coeffs),
+        workspace_(ws)
     {}
 
     //- Evaluate the rates with the term; the number of pairs visited

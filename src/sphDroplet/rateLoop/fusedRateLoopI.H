@@ -1,18 +1,6 @@
 // The fused rate loop of Foam::fusedRateLoop, compiled for each term type
 #include "alignedAllocator.H"
 
-//- What the loop needs of particle j, packed in one cache line
-struct alignas(64) Foam::fusedRateLoop::pairData
-{
-    scalar ux, uy, uz;
-    scalar rho;
-    scalar pTerm;     // p (continuity) or p/rho^2 (number density)
-    scalar c;
-    scalar m;
-    scalar invRho;
-};
-
-
 template<bool Continuity, bool Viscous, bool XSPH, class Term>
 Foam::label Foam::fusedRateLoop::loop(const Term& term) const
 {
@@ -35,7 +23,9 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
     const scalarField& c = cloud_.c;
     const scalarField& m = cloud_.mass;
 
-    alignedVector<pairData> pd(n);
+    workspace local;
+    workspace& pd = workspace_ ? *workspace_ : local;
+    pd.resize(n);
     #pragma omp parallel for schedule(static)
     for (label j = 0; j < n; ++j)
     {

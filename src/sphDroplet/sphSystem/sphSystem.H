@@ -65,6 +65,7 @@ Description
 #include "viscosityModel.H"
 #include "particleShifting.H"
 #include "cellLinkedList.H"
+#include "fusedRateLoop.H"
 #include "boundBox.H"
 #include "Enum.H"
 
@@ -111,6 +112,9 @@ private:
 
         //- Neighbour search
         cellLinkedList neighbours_;
+
+        //- The rate loop's packed neighbour data, kept between steps
+        fusedRateLoop::workspace rateWorkspace_;
 
         //- Particles outside this box are removed
         boundBox domain_;

@@ -80,7 +80,8 @@ Foam::tmp<Foam::scalarField> Foam::sphSystem::evaluateRates
             2*viscosity_->morrisMu(),
             10*viscosity_->monaghanClearyMu(),
             xsphEpsilon_
-        }
+        },
+        &rateWorkspace_
     );
     const sphPairTerm* term =
         surfaceTension_->pairTerm(cloud_, rhoPred, neighbours_, kernel);
