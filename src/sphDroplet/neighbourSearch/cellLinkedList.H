@@ -150,6 +150,15 @@ public:
 
 private:
 
+        //- The gather compiled for the processor of the candidate filter
+        template<bool Packs, class Gather>
+        void dispatch
+        (
+            const vectorField& x,
+            const scalar r2Max,
+            const Gather& g
+        ) const;
+
         //- gather() on all threads, compiled for the baseline processor
         template<bool Packs, class Gather>
         void gatherRows

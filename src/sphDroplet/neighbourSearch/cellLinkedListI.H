@@ -153,8 +153,8 @@ inline void Foam::cellLinkedList::addNeighbours
 }
 
 
-template<class Gather>
-void Foam::cellLinkedList::gather
+template<bool Packs, class Gather>
+void Foam::cellLinkedList::dispatch
 (
     const vectorField& x,
     const scalar r2Max,
@@ -163,12 +163,24 @@ void Foam::cellLinkedList::gather
 {
     if (candidateFilter::selected == &candidateFilter::avx512)
     {
-        gatherRowsAvx512<false>(x, r2Max, g);
+        gatherRowsAvx512<Packs>(x, r2Max, g);
     }
     else
     {
-        gatherRows<false>(x, r2Max, g);
+        gatherRows<Packs>(x, r2Max, g);
     }
+}
+
+
+template<class Gather>
+void Foam::cellLinkedList::gather
+(
+    const vectorField& x,
+    const scalar r2Max,
+    const Gather& g
+) const
+{
+    dispatch<false>(x, r2Max, g);
 }
 
 
@@ -180,14 +192,7 @@ void Foam::cellLinkedList::gatherPacks
     const Gather& g
 ) const
 {
-    if (candidateFilter::selected == &candidateFilter::avx512)
-    {
-        gatherRowsAvx512<true>(x, r2Max, g);
-    }
-    else
-    {
-        gatherRows<true>(x, r2Max, g);
-    }
+    dispatch<true>(x, r2Max, g);
 }
 
 
