@@ -17,10 +17,11 @@ Description
     and derives from sphPairTermOf<itself>. The loop hands the neighbours
     over in packs of 8 (scalarPack.H); sphPairTermOf's addPack calls add
     for each neighbour of a pack in turn, and a term may provide its own
-    addPack(acc, pack, W, F) that sums the lanes at once. The loop is a template compiled
-    for each term type in the term's own translation unit (double dispatch
-    through runIn), so a new term is one folder with its model, registered
-    by name, and the loop and sphSystem are not edited.
+    addPack(acc, pack, W, F) that sums the lanes at once. The loop is a
+    template compiled for each term type in the term's own translation
+    unit (double dispatch through runIn), so a new term is one folder with
+    its model, registered by name, and the loop and sphSystem are not
+    edited.
 
 SourceFiles
     fusedRateLoopI.H
