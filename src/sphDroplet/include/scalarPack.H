@@ -141,6 +141,37 @@ SPH_INLINE void transposeRecords4(const scalar* const rec[packWidth], scalarPack
 }
 #pragma GCC diagnostic pop
 
+
+//- The records of a pack's neighbours, data[j] for its 8 j, transposed:
+//  element e of the records as pack e (records of 8 or 4 scalars)
+template<class Record>
+SPH_INLINE void neighbourRecords
+(
+    const Record* data,
+    const pairPack& p,
+    scalarPack out[sizeof(Record)/sizeof(scalar)]
+)
+{
+    static_assert
+    (
+        sizeof(Record) == 8*sizeof(scalar) || sizeof(Record) == 4*sizeof(scalar),
+        "records of 8 or 4 scalars"
+    );
+    const scalar* rec[packWidth];
+    for (int l = 0; l < packWidth; ++l)
+    {
+        rec[l] = reinterpret_cast<const scalar*>(&data[p.j[l]]);
+    }
+    if (sizeof(Record) == 8*sizeof(scalar))
+    {
+        transposeRecords8(rec, out);
+    }
+    else
+    {
+        transposeRecords4(rec, out);
+    }
+}
+
 } // End namespace Foam
 
 #endif

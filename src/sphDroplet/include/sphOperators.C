@@ -24,9 +24,7 @@ struct colourGather
         {
             const Foam::scalarPack zero = {};
             Foam::scalarPack W, F;
-            kernel.WF(p.r2, W, F);
-            W = Foam::select(p.valid, W, zero);
-            F = Foam::select(p.valid, F, zero);
+            kernel.WF(p, W, F);
             Foam::scalarPack Vj = zero;
             for (int l = 0; l < Foam::packWidth; ++l)
             {

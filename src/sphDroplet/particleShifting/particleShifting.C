@@ -59,17 +59,10 @@ struct correctionGather
 
         SPH_INLINE void addPack(const Foam::pairPack& p)
         {
-            const Foam::scalarPack zero = {};
             Foam::scalarPack W, F;
-            kernel.WF(p.r2, W, F);
-            F = Foam::select(p.valid, F, zero);
-            const Foam::scalar* rec[Foam::packWidth];
-            for (int l = 0; l < Foam::packWidth; ++l)
-            {
-                rec[l] = &fd[p.j[l]].ux;
-            }
+            kernel.WF(p, W, F);
             Foam::scalarPack fj[8];
-            Foam::transposeRecords8(rec, fj);
+            Foam::neighbourRecords(fd, p, fj);
             const Foam::scalarPack s =
                 fj[5]*F*(dxi.x()*p.rx + dxi.y()*p.ry + dxi.z()*p.rz);
             ux += s*(fj[0] - fi.ux);

@@ -86,19 +86,12 @@ Foam::label Foam::fusedRateLoop::loop(const Term& term) const
         {
             const scalarPack zero = {};
             scalarPack W, F;
-            kernel.WF(p.r2, W, F);
-            W = select(p.valid, W, zero);
-            F = select(p.valid, F, zero);
+            kernel.WF(p, W, F);
 
             // The 8 neighbours' records, one cache line each, transposed
             // into a pack per entry
-            const scalar* rec[packWidth];
-            for (int l = 0; l < packWidth; ++l)
-            {
-                rec[l] = &pdp[p.j[l]].ux;
-            }
             scalarPack dj[8];
-            transposeRecords8(rec, dj);
+            neighbourRecords(pdp, p, dj);
             const scalarPack& ujx = dj[0];
             const scalarPack& ujy = dj[1];
             const scalarPack& ujz = dj[2];

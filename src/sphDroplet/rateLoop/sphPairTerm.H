@@ -142,13 +142,9 @@ void gatherTerm
 
             SPH_INLINE void addPack(const pairPack& p)
             {
-                const scalarPack zero = {};
                 scalarPack W, F;
-                kernel.WF(p.r2, W, F);
-                term.addPack
-                (
-                    a, p, select(p.valid, W, zero), select(p.valid, F, zero)
-                );
+                kernel.WF(p, W, F);
+                term.addPack(a, p, W, F);
             }
         };
 

@@ -188,6 +188,20 @@ public:
             F = e[1] + t*e[3];
         }
 
+        //- The same for a pack of neighbours, W = F = 0 in its empty lanes
+        SPH_INLINE void WF
+        (
+            const pairPack& p,
+            scalarPack& W,
+            scalarPack& F
+        ) const
+        {
+            const scalarPack zero = {};
+            WF(p.r2, W, F);
+            W = select(p.valid, W, zero);
+            F = select(p.valid, F, zero);
+        }
+
         //- Tabulated W only
         inline scalar Wtab(const scalar r2) const
         {

@@ -118,13 +118,8 @@ public:
         const scalarPack F
     ) const
     {
-        const scalar* rec[packWidth];
-        for (int l = 0; l < packWidth; ++l)
-        {
-            rec[l] = &nd_[p.j[l]].nx;
-        }
         scalarPack d[4] = {};
-        transposeRecords4(rec, d);
+        neighbourRecords(nd_.data(), p, d);
         const scalarPack zero = {};
         if (lagged_)
         {
