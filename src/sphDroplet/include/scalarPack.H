@@ -124,22 +124,33 @@ SPH_INLINE void transposeRecords8(const scalar* const rec[packWidth], scalarPack
 }
 
 
-//- Record k of 8 records of 4 scalars (32 bytes each) as lane k of 4 packs
-//  (GCC 12 takes the records' data for uninitialised once inlined)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+//- Record k of 8 records of 4 scalars (32 bytes each) as lane k of 4 packs:
+//  records l and l + 4 loaded as one pack, then the 4 x 4 blocks of the
+//  halves transposed
 SPH_INLINE void transposeRecords4(const scalar* const rec[packWidth], scalarPack out[4])
 {
-    for (int e = 0; e < 4; ++e)
+    typedef double halfPack __attribute__((vector_size(4*sizeof(double))));
+    scalarPack b[4];
+    for (int l = 0; l < 4; ++l)
     {
-        out[e] = scalarPack
-        {
-            rec[0][e], rec[1][e], rec[2][e], rec[3][e],
-            rec[4][e], rec[5][e], rec[6][e], rec[7][e]
-        };
+        halfPack lo, hi;
+        __builtin_memcpy(&lo, rec[l], sizeof(halfPack));
+        __builtin_memcpy(&hi, rec[l+4], sizeof(halfPack));
+        b[l] = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
     }
+    const maskPack lo = {0, 8, 2, 10, 4, 12, 6, 14};
+    const maskPack hi = {1, 9, 3, 11, 5, 13, 7, 15};
+    const scalarPack t0 = __builtin_shuffle(b[0], b[1], lo);
+    const scalarPack t1 = __builtin_shuffle(b[0], b[1], hi);
+    const scalarPack t2 = __builtin_shuffle(b[2], b[3], lo);
+    const scalarPack t3 = __builtin_shuffle(b[2], b[3], hi);
+    const maskPack p0 = {0, 1, 8, 9, 4, 5, 12, 13};
+    const maskPack p1 = {2, 3, 10, 11, 6, 7, 14, 15};
+    out[0] = __builtin_shuffle(t0, t2, p0);
+    out[1] = __builtin_shuffle(t1, t3, p0);
+    out[2] = __builtin_shuffle(t0, t2, p1);
+    out[3] = __builtin_shuffle(t1, t3, p1);
 }
-#pragma GCC diagnostic pop
 
 
 //- The records of a pack's neighbours, data[j] for its 8 j, transposed:
