@@ -1,11 +1,12 @@
 #!/bin/bash
 # A run on 2 threads equals a serial run: the gather loops write to one
 # particle each and sum its neighbours in a fixed order, so the result does
-# not depend on the thread count (checked bit for bit). Twice: the small
-# collision as it is, and with the models of the validation cases (csf with
-# depthCorrection, Morris viscosity, particle shifting) for a few dozen
-# steps. Where the processor has AVX-512, the loops compiled for it equal
-# the portable ones too (SPH_CANDIDATE_FILTER=portable), bit for bit.
+# not depend on the thread count (checked bit for bit). Three times: the
+# small collision as it is, with the models of the validation cases (csf
+# with depthCorrection, Morris viscosity, particle shifting) and with
+# pairwiseForce (its cosine in packs), the last two for a few dozen steps.
+# Where the processor has AVX-512, the loops compiled for it equal the
+# portable ones too (SPH_CANDIDATE_FILTER=portable), bit for bit.
 . "$(dirname "$0")/common.sh"
 
 S=constant/sphProperties
@@ -23,6 +24,13 @@ setUp()
                 -set "{ model morris; mu 0.001; }" &&
             foamDictionary "$dir/$S" -entry particleShifting \
                 -set "{ coefficient 0.05; }" &&
+            foamDictionary "$dir/system/controlDict" -entry writeInterval \
+                -set 2e-08 &&
+            foamDictionary "$dir/system/controlDict" -entry endTime \
+                -set 4e-08 ;;
+        pairwiseForce)
+            foamDictionary "$dir/$S" -entry surfaceTension \
+                -set "{ model pairwiseForce; sigma 0.0728; }" &&
             foamDictionary "$dir/system/controlDict" -entry writeInterval \
                 -set 2e-08 &&
             foamDictionary "$dir/system/controlDict" -entry endTime \
@@ -45,7 +53,7 @@ runThreads()
     echo "$dir"
 }
 
-for variant in default validationModels
+for variant in default validationModels pairwiseForce
 do
     endTime=4e-07
     [ "$variant" = default ] || endTime=4e-08

@@ -65,7 +65,8 @@ Foam::scalar Foam::surfaceTensions::pairwiseForce::force1
     const scalar R
 )
 {
-    return r < R ? std::cos(1.5*pi*r/R) : 0;
+    // The pair loop's cosine (pairCosine.H), so that both agree bit for bit
+    return r < R ? pairCosine(r*(1.5*pi/R)) : 0;
 }
 
 

@@ -66,6 +66,8 @@ SourceFiles
 
 #include "surfaceTension.H"
 #include "sphPairTerm.H"
+#include "pairCosine.H"
+#include "mathematicalConstants.H"
 
 namespace Foam
 {
@@ -89,28 +91,37 @@ public:
 
         struct accumulator
         {
-            scalar ax, ay, az;
+            scalarPack ax, ay, az;
         };
 
         accumulator begin(const label) const
         {
-            return accumulator{0, 0, 0};
+            const scalarPack zero = {};
+            return accumulator{zero, zero, zero};
         }
 
-        inline void add
+        //- 8 neighbours at once: the lanes within the range take the force
+        SPH_INLINE void addPack
         (
             accumulator& a,
-            const label,
-            const scalar,
-            const scalar,
-            const vector& rij
+            const pairPack& p,
+            const scalarPack,
+            const scalarPack
         ) const
         {
-            const scalar r = std::sqrt(magSqr(rij));
-            const scalar f = s*force1(r, R)/max(r, VSMALL);
-            a.ax += f*rij.x();
-            a.ay += f*rij.y();
-            a.az += f*rij.z();
+            const scalarPack r = sqrtLanes(p.r2);
+            const scalarPack zero = {};
+            const scalarPack rMin = zero + VSMALL;
+            const scalarPack f = select
+            (
+                p.valid & (r < R),
+                s*pairCosine(r*(1.5*constant::mathematical::pi/R))
+               /select(r > rMin, r, rMin),
+                zero
+            );
+            a.ax += f*p.rx;
+            a.ay += f*p.ry;
+            a.az += f*p.rz;
         }
 
         void end
@@ -121,7 +132,9 @@ public:
             vector& dUdt
         ) const
         {
-            dUdt += vector(a.ax, a.ay, a.az)/mass[i];
+            dUdt +=
+                vector(sumLanes(a.ax), sumLanes(a.ay), sumLanes(a.az))
+               /mass[i];
         }
     };
 
