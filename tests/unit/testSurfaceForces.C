@@ -31,6 +31,33 @@ std::string pairwiseText(const scalar sigma)
 } // End anonymous namespace
 
 
+TEST(pairwiseForce, cosineOfTheLoopIsStdCosForScalarsAndPacks)
+{
+    // Within 1 ulp (of 1) of std::cos over the force's range, and a pack's
+    // lanes are the scalar results bit for bit
+    const label n = 100000;
+    scalar worst = 0;
+    label packDiffers = 0;
+    for (label i = 0; i < n; i += packWidth)
+    {
+        scalarPack t;
+        for (label l = 0; l < packWidth; ++l)
+        {
+            t[l] = 1.5*pi*scalar(i + l)/n;
+        }
+        const scalarPack c = pairCosine(t);
+        for (label l = 0; l < packWidth; ++l)
+        {
+            worst = max(worst, mag(pairCosine(t[l]) - std::cos(t[l])));
+            packDiffers += (c[l] != pairCosine(t[l]));
+        }
+    }
+    EXPECT_LE(worst, 2.3e-16);
+    EXPECT_EQ(packDiffers, 0);
+    EXPECT_EQ(pairCosine(scalar(0)), 1);
+}
+
+
 TEST(pairwiseForce, forceIsMinusTheDerivativeOfThePotential)
 {
     const scalar R = 2.6e-6;
