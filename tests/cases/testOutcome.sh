@@ -79,6 +79,10 @@ print("  kinetic energy %.4g -> %.4g J, fluctuation %.3g -> %.3g of it"
 assert (k[:, 1] > 0).all() and (k[:, 3] >= 0).all() and (k[:, 3] < k[:, 1]).all()
 assert (abs(k[:, 4] - k[:, 3]/k[:, 1]) < 1e-5*k[:, 4] + 1e-30).all()
 assert k[0, 4] < 0.05 and k[-1, 4] > k[0, 4]
+# Executed as often as dropShape (the same executeInterval): without
+# writeControl writeTime, OpenFOAM's time control would execute it at
+# every step
+assert len(k) == len(s), "kineticEnergy %d rows, shape %d" % (len(k), len(s))
 PYEOF
 
 # The same drops carried at +5 m/s: the attached body leaves the mesh after
