@@ -65,8 +65,7 @@ Foam::scalar Foam::surfaceTensions::pairwiseForce::force1
     const scalar R
 )
 {
-    // The pair loop's cosine (pairCosine.H), so that both agree bit for bit
-    return r < R ? pairCosine(r*(1.5*pi/R)) : 0;
+    return r < R ? profile(r, R) : 0;
 }
 
 
