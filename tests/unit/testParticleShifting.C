@@ -144,49 +144,72 @@ TEST(particleShifting, fieldCorrectionCarriesALinearVelocityField)
 }
 
 
-TEST(particleShifting, aGivenColourGradientIsUsedAsItsOwn)
+TEST(particleShifting, theShiftOfTheRateLoopIsThatOfItsOwnPairSums)
 {
-    // The colour gradient handed in (the surface force's cache) gives the
-    // shift of the shifting's own colour pass, bit for bit, fields included
-    const scalar dx = 1e-6;
+    // The shift and field correction summed in the rate loop against the
+    // same sums pair by pair: dx = -A h^2 grad C of the last evaluation,
+    // dU_i = sum_j V_j (U_j - U_i) F_ij dx_i . x_ij
+    const scalar dx = 1e-6, A = 0.05;
     sphParticles cloud(sphParticles::cube(9, dx, 1000));
     cloud.x[40].x() += 0.2*dx;
+    cloud.x[41].y() -= 0.1*dx;
     forAll(cloud.U, i)
     {
-        cloud.U[i] = vector(1e3*cloud.x[i].y(), 0, 0);
+        cloud.U[i] = vector(1e3*cloud.x[i].y(), 0, 2e2*cloud.x[i].x());
     }
-    autoPtr<sphKernel> kernel
+    sphSystem sph
     (
-        sphKernel::New(sphTest::dictFromString("kernel cubicBSpline; hByDx 1.3;"), dx)
+        sphTest::dictFromString
+        (
+            shiftingText
+            (
+                " viscosity { model none; } particleShifting { coefficient 0.05; }"
+            )
+        ),
+        std::move(cloud), dx, bigBox
     );
-    cellLinkedList neighbours(kernel->rSupport());
-    labelList newToOld;
-    neighbours.build(cloud.x, newToOld);
-    cloud.reorder(newToOld);
-    const particleShifting shifting
-    (
-        sphTest::dictFromString("particleShifting { coefficient 0.05; }")
-    );
+    sph.start();
+    const sphParticles before(sph.cloud());
+    const sphKernel& kernel = sph.kernel();
+    const scalar h = kernel.h();
+    const scalarField V(before.mass/before.rho);
     const vectorField gradC
     (
-        sphTools::colourGradient
-        (
-            cloud.x, scalarField(cloud.mass/cloud.rho), neighbours, *kernel
-        )
+        sphTools::colourGradient(before.x, V, sph.neighbours(), kernel)
+    );
+    vectorField shift(gradC.size(), Zero), dU(gradC.size(), Zero);
+    forAll(shift, i)
+    {
+        if (mag(gradC[i])*h <= 0.1)
+        {
+            shift[i] = -A*sqr(h)*gradC[i];
+        }
+    }
+    sph.neighbours().forEachNeighbourSerial
+    (
+        before.x,
+        kernel.rSupport2(),
+        [&](const label i, const label j, const vector& xij, const scalar r2)
+        {
+            scalar W, F;
+            kernel.WF(r2, W, F);
+            dU[i] += V[j]*F*(shift[i] & xij)*(before.U[j] - before.U[i]);
+        }
     );
 
-    sphParticles own(cloud), given(cloud);
-    shifting.shift(own, neighbours, *kernel);
-    shifting.shift(given, neighbours, *kernel, &gradC);
-    EXPECT_GT(max(mag(own.x - cloud.x)), 1e-4*dx);
-    forAll(own.x, i)
+    // A step too short to drift (U dt below 1e-17 m): what moves is the
+    // shift
+    sph.evolve(1e-15);
+    const sphParticles& after = sph.cloud();
+    EXPECT_GT(max(mag(shift)), 1e-4*dx);
+    EXPECT_GT(max(mag(dU)), 1e-6);
+    forAll(before.x, k)
     {
-        EXPECT_EQ(given.x[i], own.x[i]);
-        EXPECT_EQ(given.U[i], own.U[i]);
-        EXPECT_EQ(given.rho[i], own.rho[i]);
+        const label i = sphTest::byOrigId(after, before.origId[k]);
+        ASSERT_GE(i, 0);
+        EXPECT_LT(mag(after.x[i] - before.x[k] - shift[k]), 1e-6*max(mag(shift)));
+        EXPECT_LT(mag(after.U[i] - before.U[k] - dU[k]), 1e-9*max(mag(dU)));
     }
-    EXPECT_EQ(shifting.nLoops(true), 1);
-    EXPECT_EQ(shifting.nLoops(false), 2);
 }
 
 
@@ -224,8 +247,8 @@ TEST(particleShifting, withLaggedCsfNormalsTheShiftTakesTheCsfColourCache)
     );
     ASSERT_LT(lagged.x(), (4 + 0.2)*dx - 1e-3*dx);      // it shifted
     EXPECT_LT(mag(lagged - present), 1e-9*dx);
-    // Neither the shift nor csf ran a colour pass of its own: the rate
-    // loop and the field correction, against those and two colour passes
+    // Neither the shift nor csf ran a pass of its own: the rate loop
+    // alone, against it and csf's colour pass
     EXPECT_EQ(pairsPresent, 2*pairsLagged);
 }
 

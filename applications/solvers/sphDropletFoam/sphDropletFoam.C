@@ -125,8 +125,9 @@ int main(int argc, char *argv[])
         sph.drift(dt);              // x: a step with the XSPH velocity
         decomposition.exchange(sph.cloud(), sph.haloWidth());
                                     // parallel: to the new owner; halo in
-        sph.searchNeighbours();     // leave the domain, bin and sort, shift
+        sph.searchNeighbours();     // leave the domain, bin and sort
         sph.computeRates(0.5*dt);   // rates of the end-of-step prediction
+        sph.shiftParticles();       // particle shifting of those rates
         sph.kick(0.5*dt);           // U, e, rho: the second half
         sph.endStep();              // density re-initialisation when due
         sph.dropHalo();             // parallel: halo out

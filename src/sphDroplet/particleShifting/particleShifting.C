@@ -29,135 +29,98 @@ Foam::particleShifting::particleShifting(const dictionary& sphDict)
 }
 
 
-namespace
-{
-
-//- What the field correction needs of particle j
-struct alignas(64) fieldData
-{
-    Foam::scalar ux, uy, uz, rho, e, V;
-};
-
-//- dx_i . grad f_i = sum_j V_j (f_j - f_i) dx_i . grad_i W_ij for U, rho
-//  and e, summed in registers (packs of 8 neighbours)
-struct correctionGather
-{
-    const fieldData* __restrict__ fd;
-    const Foam::vector* __restrict__ dx;
-    const Foam::sphKernel& kernel;
-    Foam::vectorField& dU;
-    Foam::scalarField& dRho;
-    Foam::scalarField& dE;
-
-    struct accumulator
-    {
-        const fieldData* __restrict__ fd;
-        const fieldData& fi;
-        const Foam::vector dxi;
-        const Foam::sphKernel& kernel;
-        Foam::scalarPack ux, uy, uz, rho, e;
-
-        SPH_INLINE void addPack(const Foam::pairPack& p)
-        {
-            Foam::scalarPack W, F;
-            kernel.WF(p, W, F);
-            Foam::scalarPack fj[8];
-            Foam::neighbourRecords(fd, p, fj);
-            const Foam::scalarPack s =
-                fj[5]*F*(dxi.x()*p.rx + dxi.y()*p.ry + dxi.z()*p.rz);
-            ux += s*(fj[0] - fi.ux);
-            uy += s*(fj[1] - fi.uy);
-            uz += s*(fj[2] - fi.uz);
-            rho += s*(fj[3] - fi.rho);
-            e += s*(fj[4] - fi.e);
-        }
-    };
-
-    accumulator begin(const Foam::label i) const
-    {
-        const Foam::scalarPack zero = {};
-        return accumulator{fd, fd[i], dx[i], kernel, zero, zero, zero, zero, zero};
-    }
-
-    void end(const Foam::label i, const accumulator& a) const
-    {
-        dU[i] = Foam::vector
-        (
-            Foam::sumLanes(a.ux), Foam::sumLanes(a.uy), Foam::sumLanes(a.uz)
-        );
-        dRho[i] = Foam::sumLanes(a.rho);
-        dE[i] = Foam::sumLanes(a.e);
-    }
-};
-
-} // End anonymous namespace
+Foam::shiftingTerm::shiftingTerm()
+:
+    c_(nullptr),
+    gradC_(nullptr),
+    a_(0),
+    gradCMax2_(0),
+    W0_(0),
+    correct_(false),
+    ownColour_(false)
+{}
 
 
-void Foam::particleShifting::shift
+const Foam::shiftingTerm& Foam::particleShifting::term
 (
-    sphParticles& cloud,
+    const sphParticles& cloud,
     const cellLinkedList& neighbours,
     const sphKernel& kernel,
-    const vectorField* givenGradC
+    const bool modelKeepsColour
 ) const
 {
-    if (!active())
-    {
-        return;
-    }
     const label n = cloud.size();
     const scalar h = kernel.h();
-    scalarField V(n);
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        V[i] = cloud.mass[i]/cloud.rho[i];
-    }
-    vectorField ownGradC;
-    if (!givenGradC)
-    {
-        ownGradC = sphTools::colourGradient(cloud.x, V, neighbours, kernel);
-    }
-    const vectorField& gradC = givenGradC ? *givenGradC : ownGradC;
+    shiftingTerm& t = term_;
+    t.a_ = coefficient_*sqr(h);
+    t.gradCMax2_ = sqr(threshold_/h);
+    t.W0_ = kernel.Wtab(0);
+    t.correct_ = fieldCorrection_;
+    t.ownColour_ = !modelKeepsColour;
 
-    // At the free surface grad C is along the normal: no shift there
-    const scalar a = coefficient_*sqr(h);
-    vectorField dx(n);
+    t.fd_.resize(n);
     #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
+    for (label j = 0; j < n; ++j)
     {
-        dx[i] = (mag(gradC[i])*h <= threshold_) ? -a*gradC[i] : vector::zero;
-    }
-
-    if (fieldCorrection_)
-    {
-        alignedVector<fieldData> fd(n);
-        #pragma omp parallel for schedule(static)
-        for (label j = 0; j < n; ++j)
+        const vector& U = cloud.U[j];
+        t.fd_[j] = shiftingTerm::fieldData
         {
-            const vector& U = cloud.U[j];
-            fd[j] =
-                fieldData{U.x(), U.y(), U.z(), cloud.rho[j], cloud.e[j], V[j]};
+            U.x(), U.y(), U.z(), cloud.rho[j], cloud.e[j],
+            cloud.mass[j]/cloud.rho[j]
+        };
+    }
+
+    // The first evaluation (or a model that left the cache empty) takes
+    // the colour of the present positions
+    if (!cloud.colourCached())
+    {
+        scalarField V(n);
+        forAll(V, i)
+        {
+            V[i] = t.fd_[i].V;
         }
-        vectorField dU(n);
-        scalarField dRho(n), dE(n);
-        neighbours.gatherPacks
+        sphTools::colourAndGradient
         (
-            cloud.x,
-            kernel.rSupport2(),
-            correctionGather{fd.data(), dx.cdata(), kernel, dU, dRho, dE}
+            cloud.x, V, neighbours, kernel, cloud.colour, cloud.gradColour
         );
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            cloud.U[i] += dU[i];
-            cloud.rho[i] += dRho[i];
-            cloud.e[i] += dE[i];
-        }
+    }
+    t.c_ = cloud.colour.data();
+    t.gradC_ = cloud.gradColour.data();
+
+    t.dx_.setSize(n);
+    t.dU_.setSize(fieldCorrection_ ? n : 0);
+    t.dRho_.setSize(fieldCorrection_ ? n : 0);
+    t.dE_.setSize(fieldCorrection_ ? n : 0);
+    return t;
+}
+
+
+void Foam::particleShifting::apply
+(
+    sphParticles& cloud,
+    const bool correctDensity
+) const
+{
+    const shiftingTerm& t = term_;
+    const label n = cloud.size();
+    if (t.dx_.size() != n)
+    {
+        FatalErrorInFunction
+            << "The shift of " << t.dx_.size() << " particles applied to "
+            << n << exit(FatalError);
     }
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        cloud.x[i] += dx[i];
+        cloud.x[i] += t.dx_[i];
+        if (t.correct_)
+        {
+            cloud.U[i] += t.dU_[i];
+            cloud.e[i] += t.dE_[i];
+            if (correctDensity)
+            {
+                cloud.rho[i] += t.dRho_[i];
+            }
+        }
     }
 }

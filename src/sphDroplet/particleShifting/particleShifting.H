@@ -5,8 +5,8 @@ Class
     Foam::particleShifting
 
 Description
-    Particle shifting (Lind et al. 2012, J. Comput. Phys. 231): after each
-    drift every particle is moved down the gradient of the particle
+    Particle shifting (Lind et al. 2012, J. Comput. Phys. 231): at each
+    step every particle is moved down the gradient of the particle
     concentration C = sum_j V_j W_ij,
 
         dx_i = - A h^2 grad C_i,
@@ -24,13 +24,14 @@ Description
     the damping by about 1%, so the damping's growth with A has another
     cause). Neither form conserves momentum and energy exactly.
 
-    Where the surface force keeps the colour gradient of the last rate
-    evaluation (csf's lagged normals) the shift takes that one, one drift
-    behind, instead of a colour pass of its own.
+    The shift is summed in the rate loop (Foam::shiftingTerm) and applied
+    after it: grad C is the cache's, that of the last rate evaluation (one
+    drift behind; where the surface force keeps no colour, the term sums
+    one), grad f and the rates are those of the positions before the shift,
+    and the neighbour list is that of the same positions.
 
     The shift of a step is A h^2 |grad C|, about 0.05 A h for a disordered
-    interior; the neighbour list of the step is kept (pairs that move into
-    the support's last 2% are missed; W is 1e-4 of W(0) there).
+    interior.
 
     \verbatim
         particleShifting
@@ -55,6 +56,7 @@ SourceFiles
 #include "sphParticles.H"
 #include "cellLinkedList.H"
 #include "sphKernel.H"
+#include "shiftingTerm.H"
 
 namespace Foam
 {
@@ -70,6 +72,9 @@ class particleShifting
     //- Carry U, rho and e to the shifted position (Taylor, first order)
     bool fieldCorrection_;
 
+    //- The term of the last rate evaluation
+    mutable shiftingTerm term_;
+
 public:
 
     //- From the optional particleShifting sub-dictionary of sphDict
@@ -80,22 +85,26 @@ public:
         return coefficient_ > 0;
     }
 
-    //- Pair loops of a shift, with the colour gradient given or not
-    label nLoops(const bool givenGradC) const
-    {
-        return (fieldCorrection_ ? 1 : 0) + (givenGradC ? 0 : 1);
-    }
-
-    //- Shift the particles of the cloud, sorted by the neighbour list,
-    //  down grad C: gradC if given (the last rate evaluation's, one drift
-    //  behind), else that of the present positions
-    void shift
+    //- Prepare the term for the cloud sorted by the neighbour list: the
+    //  colour gradient from the cache, which the surface force keeps or
+    //  else the term (a colour pass where the cache is empty)
+    const shiftingTerm& term
     (
-        sphParticles& cloud,
+        const sphParticles& cloud,
         const cellLinkedList& neighbours,
         const sphKernel& kernel,
-        const vectorField* gradC = nullptr
+        const bool modelKeepsColour
     ) const;
+
+    //- Pair loops of term() (a colour pass where the cache is empty)
+    label nLoops(const sphParticles& cloud) const
+    {
+        return cloud.colourCached() ? 0 : 1;
+    }
+
+    //- Move the particles by the shifts of the last term, and correct U, e
+    //  and (correctDensity) rho
+    void apply(sphParticles& cloud, const bool correctDensity) const;
 };
 
 } // End namespace Foam

@@ -21,7 +21,8 @@ Description
     template compiled for each term type in the term's own translation
     unit (double dispatch through runIn), so a new term is one folder with
     its model, registered by name, and the loop and sphSystem are not
-    edited.
+    edited. The particle shifting's term (Foam::shiftingTerm) runs beside
+    any model's in the same loop (pairTermPair).
 
 SourceFiles
     fusedRateLoopI.H
@@ -32,6 +33,7 @@ SourceFiles
 #define sphPairTerm_H
 
 #include "fusedRateLoop.H"
+#include "shiftingTerm.H"
 
 namespace Foam
 {
@@ -44,6 +46,58 @@ public:
 
     //- Run the loop with this term; the pairs the loop visited
     virtual label runIn(const fusedRateLoop& loop) const = 0;
+
+    //- Run the loop with this term and the shifting's
+    virtual label runIn
+    (
+        const fusedRateLoop& loop,
+        const shiftingTerm& shift
+    ) const = 0;
+};
+
+
+//- Two terms summed in one loop: each pair is handed to both, and the end
+//  of particle i to A, then B
+template<class A, class B>
+struct pairTermPair
+{
+    const A& a;
+    const B& b;
+
+    struct accumulator
+    {
+        typename A::accumulator a;
+        typename B::accumulator b;
+    };
+
+    accumulator begin(const label i) const
+    {
+        return accumulator{a.begin(i), b.begin(i)};
+    }
+
+    SPH_INLINE void addPack
+    (
+        accumulator& acc,
+        const pairPack& p,
+        const scalarPack W,
+        const scalarPack F
+    ) const
+    {
+        a.addPack(acc.a, p, W, F);
+        b.addPack(acc.b, p, W, F);
+    }
+
+    void end
+    (
+        const label i,
+        const accumulator& acc,
+        const scalar rho,
+        vector& dUdt
+    ) const
+    {
+        a.end(i, acc.a, rho, dUdt);
+        b.end(i, acc.b, rho, dUdt);
+    }
 };
 
 
@@ -58,6 +112,21 @@ public:
     virtual label runIn(const fusedRateLoop& loop) const
     {
         return loop.run(static_cast<const Derived&>(*this));
+    }
+
+    virtual label runIn
+    (
+        const fusedRateLoop& loop,
+        const shiftingTerm& shift
+    ) const
+    {
+        return loop.run
+        (
+            pairTermPair<Derived, shiftingTerm>
+            {
+                static_cast<const Derived&>(*this), shift
+            }
+        );
     }
 
     //- The neighbours of a pack one by one, in their order

@@ -205,10 +205,7 @@ Foam::scalar Foam::sphSystem::haloWidth() const
         1 + surfaceTension_->nTermLoops(),
         surfaceTension_->nLoops()
     );
-    const label nChained =
-        (shifting_.active() ? shifting_.nLoops(false) : 0)
-      + nRates
-      + reinit_->nLoops();
+    const label nChained = nRates + reinit_->nLoops();
     return nChained*kernel_->rSupport();
 }
 

@@ -44,8 +44,8 @@ Description
     with its heat in e, from viscosity { model morris; mu <Pa s>; }, or the
     same mu in the Monaghan-Cleary-Gingold pair form (model monaghanCleary)
     (Foam::viscosityModel: none, artificial, morris or monaghanCleary), and
-    particle shifting after each drift (particleShifting sub-dictionary,
-    Foam::particleShifting).
+    particle shifting after each rate evaluation (particleShifting
+    sub-dictionary, Foam::particleShifting).
 
     Time step: dt = min(maxCo h/max(c_i(1 + 0.6 alpha) + |u_i|),
                         0.25 sqrt(h/max|a_i|),
@@ -207,13 +207,17 @@ public:
         //- Move the particles by dt with the XSPH-corrected velocity
         void drift(const scalar dt);
 
-        //- Remove the particles outside the domain, bin and sort the cloud
-        //  by cell, and shift the particles (particleShifting)
+        //- Remove the particles outside the domain, and bin and sort the
+        //  cloud by cell
         void searchNeighbours();
 
         //- Rates at the velocity, energy and density predicted halfDt on,
-        //  to the end of the step
+        //  to the end of the step (and the shift, particleShifting)
         void computeRates(const scalar halfDt);
+
+        //- Move the particles by the shift of the rate evaluation, and
+        //  correct their fields
+        void shiftParticles();
 
         //- Count the step, and re-initialise the density when it is due
         void endStep();
@@ -232,7 +236,8 @@ public:
 
         //- Width of the halo of another processor's particles that the
         //  owned particles' step depends on: a kernel support for each
-        //  chained pass (shifting, the rates, the re-initialisation)
+        //  chained pass (the rates with the shifting, the
+        //  re-initialisation)
         scalar haloWidth() const;
 
         //- Drop the halo copies of other processors' particles and rebuild

@@ -85,25 +85,42 @@ Foam::tmp<Foam::scalarField> Foam::sphSystem::evaluateRates
     );
     const sphPairTerm* term =
         surfaceTension_->pairTerm(cloud_, rhoPred, neighbours_, kernel);
+
+    // The shifting's sums join the loop, beside the model's term
+    const label shiftLoops =
+        shifting_.active() ? shifting_.nLoops(cloud_) : 0;
+    const shiftingTerm* shift =
+        shifting_.active()
+      ? &shifting_.term
+        (
+            cloud_, neighbours_, kernel,
+            surfaceTension_->refreshesColourCache()
+        )
+      : nullptr;
     if (term)
     {
-        lastLoopPairs_ = term->runIn(loop);
+        lastLoopPairs_ = shift ? term->runIn(loop, *shift) : term->runIn(loop);
     }
     else
     {
-        lastLoopPairs_ = loop.run(noPairTerm());
+        const noPairTerm none;
+        lastLoopPairs_ =
+            shift
+          ? loop.run(pairTermPair<noPairTerm, shiftingTerm>{none, *shift})
+          : loop.run(none);
         surfaceTension_->addAcceleration
         (
             cloud_, rhoPred, neighbours_, kernel, cloud_.dUdt
         );
     }
 
-    // Pair visits: the force loop, the density loop of numberDensity and
-    // the surface-tension loops
+    // Pair visits: the force loop, the density loop of numberDensity, the
+    // surface-tension loops and the shifting's colour pass of a first step
     nPairs_ +=
         (
             (continuity ? 1 : 2)
           + (term ? surfaceTension_->nTermLoops() : surfaceTension_->nLoops())
+          + shiftLoops
         )*lastLoopPairs_;
 
     if (!internalEnergy_)

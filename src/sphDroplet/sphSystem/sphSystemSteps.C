@@ -51,19 +51,6 @@ void Foam::sphSystem::searchNeighbours()
     {
         updateNeighbours();
     }
-    if (shifting_.active())
-    {
-        // The surface force's colour gradient of the last evaluation, where
-        // it keeps one: the shift's own colour pass is saved
-        const bool cached =
-            surfaceTension_->refreshesColourCache() && cloud_.colourCached();
-        shifting_.shift
-        (
-            cloud_, neighbours_, *kernel_,
-            cached ? &cloud_.gradColour : nullptr
-        );
-        nPairs_ += shifting_.nLoops(cached)*lastLoopPairs_;
-    }
 }
 
 
@@ -76,6 +63,18 @@ void Foam::sphSystem::computeRates(const scalar halfDt)
     if (treatment_ != densityTreatment::continuity)
     {
         cloud_.rho = rhoPred;
+    }
+}
+
+
+void Foam::sphSystem::shiftParticles()
+{
+    if (shifting_.active())
+    {
+        shifting_.apply
+        (
+            cloud_, treatment_ == densityTreatment::continuity
+        );
     }
 }
 
@@ -102,6 +101,7 @@ void Foam::sphSystem::evolve(const scalar dt)
     drift(dt);
     searchNeighbours();
     computeRates(halfDt);
+    shiftParticles();
     kick(halfDt);
     endStep();
 }

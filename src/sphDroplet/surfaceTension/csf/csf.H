@@ -105,9 +105,10 @@ public:
         const sphKernel& kernel
     ) const;
 
+    //- Lagged normals sum it in the loop, current ones in prepare
     virtual bool refreshesColourCache() const
     {
-        return laggedNormals_;
+        return true;
     }
 
     virtual label nTermLoops() const
