@@ -40,7 +40,7 @@ foreach(variant surfaceTension.none surfaceTension.csf surfaceTension.csfCurrent
         viscosity.artificial viscosity.morris viscosity.monaghanCleary
         densityReinitialisation.none densityReinitialisation.summation
         densityReinitialisation.shepard densityReinitialisation.MLS
-        particleShifting)
+        particleShifting particleShiftingPairwise)
     add_test(NAME case.Restart.${variant}
         COMMAND bash ${CASES}/testRestart.sh ${variant})
 endforeach()

@@ -6,7 +6,8 @@
 #                             few dozen steps: surfaceTension.{none,csf,
 #                             csfCurrentNormals,pairwiseForce,areaEnergy}, viscosity.{artificial,morris,
 #                             monaghanCleary}, densityReinitialisation.{none,
-#                             summation,shepard,MLS}, particleShifting
+#                             summation,shepard,MLS}, particleShifting,
+#                             particleShiftingPairwise
 . "$(dirname "$0")/common.sh"
 
 variant="${1:-default}"
@@ -33,6 +34,10 @@ setUp()
             "${set[@]}" densityReinitialisation -set "{ model $model; interval 7; }" ;;
         particleShifting)
             "${set[@]}" particleShifting -set "{ coefficient 0.5; }" ;;
+        particleShiftingPairwise)
+            # The shift sums its own colour, which the restart reads back
+            "${set[@]}" particleShifting -set "{ coefficient 0.5; }" &&
+            "${set[@]}" surfaceTension -set "{ model pairwiseForce; sigma 0.0728; }" ;;
         *) fail "unknown variant $variant" ;;
     esac > /dev/null || fail "$variant: set up $dir"
     # A few dozen steps, interrupted half-way

@@ -217,8 +217,8 @@ TEST(particleShifting, withLaggedCsfNormalsTheShiftTakesTheCsfColourCache)
 {
     // At rest and for a step too short to drift, the cache of the last
     // evaluation is the colour gradient of the present positions: the
-    // shift is that of its own colour pass (laggedNormals false) to
-    // rounding
+    // shift is that of csf's colour of the present positions
+    // (laggedNormals false) to rounding
     const label n = 9;
     const scalar dx = 1e-6;
     sphParticles cloud(sphParticles::cube(n, dx, 1000));
