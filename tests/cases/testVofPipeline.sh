@@ -8,7 +8,9 @@
 #  - the liquid volume is conserved to 1e-4 (relative) over the run, from
 #    sphVofCompare's history and from the volIntegrate function object;
 #  - the drops merge (two major drops at t = 0, one at the end) and
-#    sphVofCompare writes its table (SPH "not run") and plots.
+#    sphVofCompare writes its table (SPH "not run") and plots;
+#  - its energy budget: the kinetic energy does not grow, the merged drop
+#    has less surface than the two, and no energy appears.
 . "$(dirname "$0")/common.sh"
 
 top="$testsDir/.."
@@ -36,7 +38,7 @@ ls "$v"/VTK/*.vtm > /dev/null 2>&1 || fail "no foamToVTK output"
 sphVofCompare "$root/case" \
     > "$root/log.sphVofCompare" 2>&1 \
     || { cat "$root/log.sphVofCompare"; fail "sphVofCompare"; }
-for f in comparison.md history.dat summary.json nDrops.png extents.png
+for f in comparison.md history.dat energy.dat summary.json nDrops.png extents.png
 do
     [ -s "$root/case/comparison/$f" ] || fail "sphVofCompare wrote no $f"
 done
@@ -69,5 +71,19 @@ assert abs(wedge/spheres - 1) < 0.05, "setFields volume"
 assert abs(vol - 1).max() < 1e-4, "liquid volume not conserved (history)"
 assert drift < 1e-4, "liquid volume not conserved (volIntegrate)"
 assert nMajor[0] == 2 and nMajor[-1] == 1, "drops did not merge"
+# The energy budget (function objects liquidKineticEnergy, interfaceArea,
+# at the writes after the start): in units of K0, the kinetic energy has not
+# grown by the first write, the drops that have just touched have about the
+# two spheres' surface, and kinetic + surface never exceed K0 + S0 (the area
+# is int |grad alpha| dV, within a few per cent of the interface's)
+E = [l.split()[1:] for l in open(case + "/comparison/energy.dat")
+     if l.startswith("vof")]
+E = np.array(E, dtype=float)
+print("  energy / K0: kinetic %s, surface - S0 %s, lost %s"
+      % tuple(" ".join("%.2f" % x for x in E[:, k]) for k in (1, 2, 3)))
+assert len(E) == len(t) - 1, "energy.dat: not a row per write after 0"
+assert 0.3 < E[0, 1] < 1.02, "kinetic energy at the first write"
+assert abs(E[0, 2]) < 0.3, "surface energy at the first write"
+assert E[:, 3].min() > -0.1, "kinetic + surface above the initial energy"
 PYEOF
-pass "VOF pipeline: $nSteps steps, liquid volume conserved to 1e-4, drops merged"
+pass "VOF pipeline: $nSteps steps, liquid volume conserved to 1e-4, drops merged, energy budget"

@@ -6,6 +6,7 @@ Modules:
                 fields of sphModelFields
     collision   a collision case of collisionCase: its parameters, the drop
                 counts and extents of both methods, the regimes compared
+    energy      the energy budgets of a collision's VOF and SPH runs
     validation  what the validation cases' check scripts share
     plot        matplotlib without a display
     render      ParaView pictures (pvbatch)
