@@ -57,9 +57,10 @@ def sphEnergy(sph):
         return None
     k, e = fields.table(kPath), fields.table(ePath)
     K0, s0 = k[0, 1], e[0, 4]
-    rows = []
-    for t, total, resolved, fluct in k[:, :4]:
-        i = np.argmin(abs(e[:, 0] - t))
-        rows.append((t, total/K0, resolved/K0, fluct/K0, (e[i, 4] - s0)/K0,
-                     e[i, 2]/K0))
-    return rows
+    # The energy object's surface and internal energy at the kineticEnergy
+    # object's times (the two write at their own step intervals)
+    surface, internal = (np.interp(k[:, 0], e[:, 0], e[:, col])
+                         for col in (4, 2))
+    return [(t, total/K0, resolved/K0, fluct/K0, (s - s0)/K0, u/K0)
+            for (t, total, resolved, fluct), s, u
+            in zip(k[:, :4], surface, internal)]
