@@ -1,11 +1,11 @@
 #include "sphOperators.H"
+#include "colourPacks.H"
 
 namespace
 {
 
-//- The colour and its gradient of particle i, summed in registers (in
-//  packs: the lanes and their order are csfTerm's, so that the rate loop's
-//  sums with lagged normals are these bit for bit)
+//- The colour and its gradient of particle i, summed in registers
+//  (colourPacks, as the rate loop's terms sum them)
 struct colourGather
 {
     const Foam::scalar* __restrict__ V;
@@ -18,7 +18,7 @@ struct colourGather
     {
         const Foam::scalar* __restrict__ V;
         const Foam::sphKernel& kernel;
-        Foam::scalarPack c, gx, gy, gz;
+        Foam::colourPacks s;
 
         SPH_INLINE void addPack(const Foam::pairPack& p)
         {
@@ -30,26 +30,19 @@ struct colourGather
             {
                 Vj[l] = V[p.j[l]];
             }
-            c += Vj*W;
-            gx += Vj*F*p.rx;
-            gy += Vj*F*p.ry;
-            gz += Vj*F*p.rz;
+            s.add(p, Vj, W, F);
         }
     };
 
     accumulator begin(const Foam::label i) const
     {
-        const Foam::scalarPack zero = {};
-        return accumulator{V, kernel, Foam::firstLane(V[i]*W0), zero, zero, zero};
+        return accumulator{V, kernel, Foam::colourPacks::start(V[i]*W0)};
     }
 
     void end(const Foam::label i, const accumulator& a) const
     {
-        c[i] = Foam::sumLanes(a.c);
-        gradC[i] = Foam::vector
-        (
-            Foam::sumLanes(a.gx), Foam::sumLanes(a.gy), Foam::sumLanes(a.gz)
-        );
+        c[i] = a.s.colour();
+        gradC[i] = a.s.gradient();
     }
 };
 

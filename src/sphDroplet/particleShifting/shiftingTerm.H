@@ -35,6 +35,7 @@ SourceFiles
 #include "sphKernel.H"
 #include "scalarPack.H"
 #include "alignedAllocator.H"
+#include "colourPacks.H"
 
 namespace Foam
 {
@@ -78,7 +79,7 @@ public:
         const fieldData& fi;
         scalar dxx, dxy, dxz;
         scalarPack ux, uy, uz, rho, e;
-        scalarPack c, gx, gy, gz;
+        colourPacks colour;
     };
 
     shiftingTerm();
@@ -94,7 +95,7 @@ public:
             fi,
             shift ? -a_*g.x() : 0, shift ? -a_*g.y() : 0, shift ? -a_*g.z() : 0,
             zero, zero, zero, zero, zero,
-            firstLane(fi.V*W0_), zero, zero, zero
+            colourPacks::start(fi.V*W0_)
         };
     }
 
@@ -108,10 +109,10 @@ public:
     {
         scalarPack fj[8];
         neighbourRecords(fd_.data(), p, fj);
-        const scalarPack VF = fj[5]*F;
         if (correct_)
         {
-            const scalarPack s = VF*(a.dxx*p.rx + a.dxy*p.ry + a.dxz*p.rz);
+            const scalarPack s =
+                fj[5]*F*(a.dxx*p.rx + a.dxy*p.ry + a.dxz*p.rz);
             a.ux += s*(fj[0] - a.fi.ux);
             a.uy += s*(fj[1] - a.fi.uy);
             a.uz += s*(fj[2] - a.fi.uz);
@@ -120,10 +121,7 @@ public:
         }
         if (ownColour_)
         {
-            a.c += fj[5]*W;
-            a.gx += VF*p.rx;
-            a.gy += VF*p.ry;
-            a.gz += VF*p.rz;
+            a.colour.add(p, fj[5], W, F);
         }
     }
 
@@ -138,8 +136,8 @@ public:
         }
         if (ownColour_)
         {
-            c_[i] = sumLanes(a.c);
-            gradC_[i] = vector(sumLanes(a.gx), sumLanes(a.gy), sumLanes(a.gz));
+            c_[i] = a.colour.colour();
+            gradC_[i] = a.colour.gradient();
         }
     }
 };

@@ -40,6 +40,7 @@ SourceFiles
 #include "sphKernel.H"
 #include "sphPairTerm.H"
 #include "alignedAllocator.H"
+#include "colourPacks.H"
 
 namespace Foam
 {
@@ -78,7 +79,7 @@ public:
         scalar nx, ny, nz;
         bool valid;
         scalarPack divN, wSum;
-        scalarPack c, gx, gy, gz;
+        colourPacks colour;
     };
 
     csfTerm();
@@ -106,7 +107,7 @@ public:
         return accumulator
         {
             d.nx, d.ny, d.nz, valid, zero, firstLane(valid ? d.V*W0_ : 0),
-            firstLane(std::abs(d.V)*W0_), zero, zero, zero
+            colourPacks::start(std::abs(d.V)*W0_)
         };
     }
 
@@ -123,11 +124,7 @@ public:
         const scalarPack zero = {};
         if (lagged_)
         {
-            const scalarPack V = select(d[3] < 0, -d[3], d[3]);
-            a.c += V*W;
-            a.gx += V*F*p.rx;
-            a.gy += V*F*p.ry;
-            a.gz += V*F*p.rz;
+            a.colour.add(p, select(d[3] < 0, -d[3], d[3]), W, F);
         }
         if (a.valid)
         {
@@ -163,8 +160,8 @@ public:
         }
         if (lagged_)
         {
-            c_[i] = sumLanes(a.c);
-            gradC_[i] = vector(sumLanes(a.gx), sumLanes(a.gy), sumLanes(a.gz));
+            c_[i] = a.colour.colour();
+            gradC_[i] = a.colour.gradient();
         }
     }
 
