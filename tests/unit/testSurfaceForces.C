@@ -33,28 +33,29 @@ std::string pairwiseText(const scalar sigma)
 
 TEST(pairwiseForce, cosineOfTheLoopIsStdCosForScalarsAndPacks)
 {
-    // Within 1 ulp (of 1) of std::cos over the force's range, and a pack's
-    // lanes are the scalar results bit for bit
+    // Within 6e-15 of std::cos over the force's range (the polynomial's
+    // round-off), and a pack's lanes are the scalar results bit for bit
     const label n = 100000;
     scalar worst = 0;
     label packDiffers = 0;
     for (label i = 0; i < n; i += packWidth)
     {
-        scalarPack t;
+        scalarPack z;
         for (label l = 0; l < packWidth; ++l)
         {
-            t[l] = 1.5*pi*scalar(i + l)/n;
+            z[l] = sqr(1.5*pi*scalar(i + l)/n);
         }
-        const scalarPack c = pairCosine(t);
+        const scalarPack c = pairCosineOfSquare(z);
         for (label l = 0; l < packWidth; ++l)
         {
-            worst = max(worst, mag(pairCosine(t[l]) - std::cos(t[l])));
-            packDiffers += (c[l] != pairCosine(t[l]));
+            const scalar cl = pairCosineOfSquare(z[l]);
+            worst = max(worst, mag(cl - std::cos(std::sqrt(z[l]))));
+            packDiffers += (c[l] != cl);
         }
     }
-    EXPECT_LE(worst, 2.3e-16);
+    EXPECT_LE(worst, 6e-15);
     EXPECT_EQ(packDiffers, 0);
-    EXPECT_EQ(pairCosine(scalar(0)), 1);
+    EXPECT_EQ(pairCosineOfSquare(scalar(0)), 1);
 }
 
 

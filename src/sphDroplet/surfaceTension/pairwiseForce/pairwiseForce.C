@@ -65,7 +65,7 @@ Foam::scalar Foam::surfaceTensions::pairwiseForce::force1
     const scalar R
 )
 {
-    return r < R ? profile(r, R) : 0;
+    return r < R ? profile(r*r, R) : 0;
 }
 
 

@@ -115,7 +115,7 @@ public:
             const scalarPack f = select
             (
                 p.valid & (r < R),
-                s*profile(r, R)/select(r > rMin, r, rMin),
+                s*profile(p.r2, R)/select(r > rMin, r, rMin),
                 zero
             );
             a.ax += f*p.rx;
@@ -183,12 +183,13 @@ public:
     //- The force magnitude and the potential for s = 1
     static scalar force1(const scalar r, const scalar R);
 
-    //- cos(3 pi r/(2 R)) for a scalar or a pack: the one formula of the
-    //  force inside the range, so that the loop and force1 agree bit for bit
+    //- cos(3 pi r/(2 R)) from r^2 for a scalar or a pack: the one formula
+    //  of the force inside the range, so that the loop and force1 agree bit
+    //  for bit
     template<class T>
-    static SPH_INLINE T profile(const T r, const scalar R)
+    static SPH_INLINE T profile(const T r2, const scalar R)
     {
-        return pairCosine(r*(1.5*constant::mathematical::pi/R));
+        return pairCosineOfSquare(r2*sqr(1.5*constant::mathematical::pi/R));
     }
     static scalar potential1(const scalar r, const scalar R);
 
