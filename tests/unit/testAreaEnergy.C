@@ -32,11 +32,8 @@ autoPtr<surfaceTension> makeModelFrom(const std::string& text)
 
 autoPtr<surfaceTension> makeModel(const scalar sigma)
 {
-    return makeModelFrom
-    (
-        "surfaceTension { model areaEnergy; sigma "
-      + std::to_string(sigma) + "; }"
-    );
+    const std::string s("sigma " + std::to_string(sigma) + ";");
+    return makeModelFrom("surfaceTension { model areaEnergy; " + s + " }");
 }
 
 
@@ -127,9 +124,7 @@ struct ballCase
         model(makeModel(0.0728))
     {
         cloud = jitteredBall(RbyDx, jitter, neighbours);
-        labelList newToOld;
-        neighbours.build(cloud.x, newToOld);
-        cloud.reorder(newToOld);
+        rebin();
     }
 
     //- Re-bin after a move of the particles
@@ -197,9 +192,7 @@ TEST_P(areaEnergyJitter, kineticPlusInternalPlusSurfaceEnergyIsConserved)
     );
 }
 
-
 INSTANTIATE_TEST_SUITE_P(areaEnergy, areaEnergyJitter, ::testing::Values(0.3, 0.7));
-
 
 TEST(areaEnergy, conservesLinearAndAngularMomentum)
 {

@@ -24,6 +24,9 @@ Description
         pair force and for the SPH pressure gradient of the equation of
         state's pressure (p - pPair), so that a region's sum is its pairs'
         virial (pairs across its boundary counted half);
+      - surfaceArea: the area each particle carries [m^2], V |grad c|/f
+        with the case's kernel, so that the cloud's sum is its area, f
+        from a lattice ball of the first drop's volume (surfaceArea.H);
       - viscousHeatingRatio: the heating rho de/dt of the monaghanCleary
         pair term (mu = 1 Pa s, no other term) for the uniform strain
         u = E x, E = diag(1, -1/2, -1/2), at the density rho0, over the
@@ -56,6 +59,7 @@ Usage
 #include "csf.H"
 #include "pairwiseForce.H"
 #include "latticeSplit.H"
+#include "surfaceArea.H"
 
 using namespace Foam;
 
@@ -342,7 +346,16 @@ int main(int argc, char *argv[])
             IOobject::NO_WRITE
         )
     );
-    const scalar dx = dropletSet(dropletProperties).dx();
+    const dropletSet drops(dropletProperties);
+    const scalar dx = drops.dx();
+    const scalar areaFactor = latticeBallAreaFactor
+    (
+        std::cbrt(cmptProduct(drops.semiAxes()[0])), dx,
+        sphKernel::New(sphProperties, dx)()
+    );
+    Info<< "Surface area: sum V |grad c| = " << areaFactor
+        << " per unit area of a lattice ball of the first drop's volume\n"
+        << endl;
     const sphCloudIO cloudIO(runTime, "sphCloud");
 
     forAll(timeDirs, timei)
@@ -368,6 +381,9 @@ int main(int argc, char *argv[])
         sph.restart(step);
 
         writeCurvature(runTime, sph);
+        const scalarField area(surfaceArea(sph, areaFactor));
+        writeField(runTime, "surfaceArea", cloud.origId, area);
+        Info<< "    surface area " << sum(area) << " m^2" << endl;
         writePairPressure(runTime, sph);
         writeViscousHeating(runTime, sph, sphProperties, dx, mesh.bounds());
         Info<< "    wrote the fields of " << cloud.size() << " particles"

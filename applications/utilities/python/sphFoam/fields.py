@@ -58,10 +58,11 @@ def cloudField(case, field, time=None):
     return v[:, :3] if v.ndim == 2 else v.reshape(-1, 3)
 
 
-def modelFields(run, *names):
-    """Fields of the cloud at a run's last time after sphModelFields has
-    written the models' quantities there (positions as (N, 3) points)"""
-    time = lastTime(run)
+def modelFields(run, *names, time=None):
+    """Fields of the cloud at a run's time folder (default: the last) after
+    sphModelFields has written the models' quantities there (positions as
+    (N, 3) points)"""
+    time = time or lastTime(run)
     try:
         r = subprocess.run(["sphModelFields", "-case", run, "-time", time],
                            capture_output=True, text=True)
