@@ -3,7 +3,7 @@
 # the first drop's volume) sums to the area of the drop it is written on:
 # a lattice sphere of R/dx 10 within 1% of 4 pi R^2, and the lattice
 # spheroid of the same volume with semi-axes 1.6 R and R/sqrt(1.6), whose
-# area is 7.9% larger, within 1% of its own (measured +0.07% and -0.20%).
+# area is 7.9% larger, within 1% of its own (measured -0.01% and -0.25%).
 . "$(dirname "$0")/common.sh"
 template="$testsDir/../tutorials/sphDropletFoam/validation/oscillatingDrop"
 for shape in sphere spheroid

@@ -216,9 +216,25 @@ Foam::vectorField Foam::dropletSet::dropLattice
     const scalar Req = cbrt(cmptProduct(semiAxes_[d]));
     const vector a(stretch_[d] ? vector::uniform(Req) : semiAxes_[d]);
     const vector stretch(cmptDivide(semiAxes_[d], a));
-    const label ix = label(ceil(a.x()/dx_)) + 2;
-    const label iy = label(ceil(a.y()/dx_)) + 2;
-    const label iz = label(ceil(a.z()/dx_)) + 2;
+    vectorField lattice(latticePoints(a, dx_, nTarget));
+    forAll(lattice, k)
+    {
+        lattice[k] = cmptMultiply(stretch, lattice[k]);
+    }
+    return lattice;
+}
+
+
+Foam::vectorField Foam::dropletSet::latticePoints
+(
+    const vector& a,
+    const scalar dx,
+    const label n
+)
+{
+    const label ix = label(ceil(a.x()/dx)) + 2;
+    const label iy = label(ceil(a.y()/dx)) + 2;
+    const label iz = label(ceil(a.z()/dx)) + 2;
 
     DynamicList<point> pts;
     DynamicList<scalar> r2;
@@ -228,7 +244,7 @@ Foam::vectorField Foam::dropletSet::dropLattice
         {
             for (label i = -ix; i <= ix; ++i)
             {
-                const vector p(i*dx_, j*dx_, k*dx_);
+                const vector p(i*dx, j*dx, k*dx);
                 pts.append(p);
                 r2.append
                 (
@@ -238,14 +254,14 @@ Foam::vectorField Foam::dropletSet::dropLattice
         }
     }
 
-    // The nTarget points closest to the centre; stable for equal radii
+    // The n points closest to the centre; stable for equal radii
     labelList order;
     sortedOrder(r2, order);
 
-    vectorField lattice(min(nTarget, order.size()));
+    vectorField lattice(min(n, order.size()));
     forAll(lattice, k)
     {
-        lattice[k] = cmptMultiply(stretch, pts[order[k]]);
+        lattice[k] = pts[order[k]];
     }
     return lattice;
 }

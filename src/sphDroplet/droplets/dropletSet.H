@@ -105,6 +105,16 @@ public:
 
     // Member functions
 
+        //- The n points of the cubic lattice of spacing dx (one at the
+        //  origin) closest to the origin, by |p_i/a_i|^2: a drop's lattice
+        //  before any stretch (ties in a fixed order)
+        static vectorField latticePoints
+        (
+            const vector& a,
+            const scalar dx,
+            const label n
+        );
+
         //- Particle spacing
         scalar dx() const
         {

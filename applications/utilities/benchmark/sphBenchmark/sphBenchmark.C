@@ -45,6 +45,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sphSystem.H"
+#include "dropletSet.H"
 #include "candidateFilter.H"
 #include "IStringStream.H"
 #include "IFstream.H"
@@ -160,21 +161,11 @@ sphParticles cube(const label nSide)
 //- The tutorial's two drops of 4700 particles at +-1 m/s
 sphParticles twoDrops()
 {
-    const scalar R = 15e-6;
-    const label nMax = label(R/dx) + 2;
-    DynamicList<point> pts;
-    DynamicList<scalar> r2;
-    for (label i = -nMax; i <= nMax; ++i)
-    for (label j = -nMax; j <= nMax; ++j)
-    for (label l = -nMax; l <= nMax; ++l)
-    {
-        pts.append(dx*vector(i, j, l));
-        r2.append(magSqr(pts.last()));
-    }
-    labelList order;
-    sortedOrder(r2, order);
-
     const label nDrop = 4700;
+    const vectorField pts
+    (
+        dropletSet::latticePoints(vector::uniform(15e-6), dx, nDrop)
+    );
     sphParticles cloud;
     cloud.setSize(2*nDrop);
     for (label d = 0; d < 2; ++d)
@@ -183,7 +174,7 @@ sphParticles twoDrops()
         for (label k = 0; k < nDrop; ++k)
         {
             const label i = d*nDrop + k;
-            cloud.x[i] = centre + pts[order[k]];
+            cloud.x[i] = centre + pts[k];
             cloud.U[i] = vector(d ? -1 : 1, 0, 0);
             cloud.rho[i] = rho0;
             cloud.mass[i] = rho0*pow3(dx);

@@ -16,6 +16,7 @@ Description
 #define sphModelFieldsSurfaceArea_H
 
 #include "sphSystem.H"
+#include "dropletSet.H"
 #include "sphOperators.H"
 #include "mathematicalConstants.H"
 
@@ -41,8 +42,7 @@ inline scalar colourGradientSum
 
 
 //- f: sum V |grad c| per unit area of the lattice ball of radius R at
-//  spacing dx, filled as dropletSet fills a drop (the round(V/dx^3) lattice
-//  points closest to the centre)
+//  spacing dx, filled as dropletSet fills a drop
 inline scalar latticeBallAreaFactor
 (
     const scalar R,
@@ -50,26 +50,19 @@ inline scalar latticeBallAreaFactor
     const sphKernel& kernel
 )
 {
-    const label nMax = label(R/dx) + 2;
-    DynamicList<point> pts;
-    DynamicList<scalar> r2;
-    for (label i = -nMax; i <= nMax; ++i)
-    for (label j = -nMax; j <= nMax; ++j)
-    for (label k = -nMax; k <= nMax; ++k)
-    {
-        pts.append(dx*vector(i, j, k));
-        r2.append(magSqr(pts.last()));
-    }
-    labelList order;
-    sortedOrder(r2, order);
     const scalar pi = constant::mathematical::pi;
-    const label n = min(label(round(4*pi*pow3(R/dx)/3)), order.size());
-
+    const vectorField pts
+    (
+        dropletSet::latticePoints
+        (
+            vector::uniform(R), dx, label(4*pi*pow3(R/dx)/3 + 0.5)
+        )
+    );
     sphParticles ball;
-    ball.setSize(n);
+    ball.setSize(pts.size());
     forAll(ball.x, p)
     {
-        ball.x[p] = pts[order[p]];
+        ball.x[p] = pts[p];
         ball.mass[p] = pow3(dx);
         ball.rho[p] = 1;
     }
