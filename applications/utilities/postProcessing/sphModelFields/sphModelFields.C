@@ -101,7 +101,8 @@ void writeField
 }
 
 
-void writeCurvature(const Time& runTime, const sphSystem& sph)
+//- csf's fields; returns the outward normal n = -grad c of every particle
+vectorField writeCurvature(const Time& runTime, const sphSystem& sph)
 {
     const sphParticles& cloud = sph.cloud();
     const sphKernel& kernel = sph.kernel();
@@ -173,6 +174,7 @@ void writeCurvature(const Time& runTime, const sphSystem& sph)
     writeField(runTime, "kappaSmoothed", written, kappaSmoothed);
     writeField(runTime, "depth", written, depth);
     writeField(runTime, "nSurface", written, nSurface);
+    return n;
 }
 
 
@@ -380,8 +382,8 @@ int main(int argc, char *argv[])
         }
         sph.restart(step);
 
-        writeCurvature(runTime, sph);
-        const scalarField area(surfaceArea(sph, areaFactor));
+        const vectorField n(writeCurvature(runTime, sph));
+        const scalarField area(cloud.mass/cloud.rho*mag(n)/areaFactor);
         writeField(runTime, "surfaceArea", cloud.origId, area);
         Info<< "    surface area " << sum(area) << " m^2" << endl;
         writePairPressure(runTime, sph);

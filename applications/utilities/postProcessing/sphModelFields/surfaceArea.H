@@ -2,13 +2,14 @@
     sphDropletFoam: SPH collisions of liquid drops
 
 Description
-    The surface area each particle carries, a_i = V_i |grad c_i|/f, with the
-    colour c = sum_j V_j W_ij of the case's kernel and V = m/rho, so that a
-    cloud's sum is its area from the geometry alone, whatever its surface
-    force. f is the sum of V |grad c| per unit area of a lattice ball at the
-    case's spacing with the volume of its first drop, as the drops are made
-    (dropletSet): the outer particles see only the inner part of the
-    colour's fall, so f depends on the kernel and the resolution.
+    The factor f of the surface area each particle carries (the field
+    surfaceArea), a_i = V_i |grad c_i|/f, with the colour c = sum_j V_j W_ij
+    of the case's kernel and V = m/rho, so that a cloud's sum is its area
+    from the geometry alone, whatever its surface force. f is the sum of
+    V |grad c| per unit area of a lattice ball at the case's spacing with
+    the volume of its first drop, as the drops are made (dropletSet): the
+    outer particles see only the inner part of the colour's fall, so f
+    depends on the kernel and the resolution.
 
 \*---------------------------------------------------------------------------*/
 
@@ -22,24 +23,6 @@ Description
 
 namespace Foam
 {
-
-//- Sum of V |grad c| over the cloud, V = m/rho, and each particle's term
-inline scalar colourGradientSum
-(
-    const sphParticles& cloud,
-    const cellLinkedList& neighbours,
-    const sphKernel& kernel,
-    scalarField& terms
-)
-{
-    const scalarField V(cloud.mass/cloud.rho);
-    scalarField c;
-    vectorField g;
-    sphTools::colourAndGradient(cloud.x, V, neighbours, kernel, c, g);
-    terms = V*mag(g);
-    return sum(terms);
-}
-
 
 //- f: sum V |grad c| per unit area of the lattice ball of radius R at
 //  spacing dx, filled as dropletSet fills a drop
@@ -70,17 +53,11 @@ inline scalar latticeBallAreaFactor
     labelList newToOld;
     neighbours.build(ball.x, newToOld);
     ball.reorder(newToOld);
-    scalarField terms;
-    return colourGradientSum(ball, neighbours, kernel, terms)/(4*pi*sqr(R));
-}
-
-
-//- Each particle's area a_i = V_i |grad c_i|/f of the system's cloud
-inline tmp<scalarField> surfaceArea(const sphSystem& sph, const scalar f)
-{
-    scalarField terms;
-    colourGradientSum(sph.cloud(), sph.neighbours(), sph.kernel(), terms);
-    return tmp<scalarField>(new scalarField(terms/f));
+    const scalarField V(ball.mass/ball.rho);
+    scalarField c;
+    vectorField g;
+    sphTools::colourAndGradient(ball.x, V, neighbours, kernel, c, g);
+    return sum(V*mag(g))/(4*pi*sqr(R));
 }
 
 } // End namespace Foam
