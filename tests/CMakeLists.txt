@@ -87,7 +87,8 @@ add_test(NAME case.Tutorial.crossCheckMatrix
         --quick headOnWe4.5)
 
 # interFoam (VOF) companion cases and the SPH-VOF cross-check
-foreach(caseTest CollisionCase CollisionCaseBadInput VofPipeline ExpectedRegime)
+foreach(caseTest CollisionCase CollisionCaseBadInput VofPipeline ExpectedRegime
+        MatrixSettings)
     add_test(NAME case.${caseTest}
         COMMAND bash ${CASES}/test${caseTest}.sh)
 endforeach()
