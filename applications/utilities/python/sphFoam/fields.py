@@ -58,19 +58,25 @@ def cloudField(case, field, time=None):
     return v[:, :3] if v.ndim == 2 else v.reshape(-1, 3)
 
 
-def modelFields(run, *names, time=None):
-    """Fields of the cloud at a run's time folder (default: the last) after
-    sphModelFields has written the models' quantities there (positions as
-    (N, 3) points)"""
-    time = time or lastTime(run)
+def writeModelFields(run, times):
+    """sphModelFields run once over the given time folders of a run"""
     try:
-        r = subprocess.run(["sphModelFields", "-case", run, "-time", time],
+        r = subprocess.run(["sphModelFields", "-case", run,
+                            "-time", ",".join(times)],
                            capture_output=True, text=True)
     except FileNotFoundError:
         raise SystemExit("sphModelFields is not on the PATH (./Allwmake, "
                          "then source etc/bashrc)")
     if r.returncode != 0:
         raise SystemExit("sphModelFields failed on %s:\n%s" % (run, r.stderr))
+
+
+def modelFields(run, *names, time=None):
+    """Fields of the cloud at a run's time folder (default: the last) after
+    sphModelFields has written the models' quantities there (positions as
+    (N, 3) points)"""
+    time = time or lastTime(run)
+    writeModelFields(run, [time])
     missing = [n for n in names if not os.path.isfile(
         os.path.join(run, time, "lagrangian", "sphCloud", n))]
     if missing:
