@@ -1,5 +1,6 @@
 // Pairwise-force surface tension: calibration, conservation, potential
 #include "pairwiseForce.H"
+#include "pairLattice.H"
 #include "sphSystem.H"
 #include "sphKernel.H"
 #include "testHelpers.H"
@@ -103,6 +104,55 @@ TEST(pairwiseForce, latticeCalibrationApproachesKirkwoodBuff)
         prevErr = err;
     }
     EXPECT_LT(prevErr, 0.05);
+}
+
+
+TEST(pairLattice, nearestNeighbourSpringsHaveTheirShearModuli)
+{
+    // Springs k (r - dx)^2/2 to the six nearest neighbours: C11 = k/dx,
+    // C12 = 0, and no stiffness against simple shear (C44 = 0)
+    const scalar dx = 2e-6, k = 3;
+    auto psi = [&](const scalar r)
+    {
+        return r < 1.2*dx ? 0.5*k*sqr(r - dx) : 0;
+    };
+    scalar C44, Cprime;
+    pairLattice::shearModuli(dx, 2, psi, C44, Cprime);
+    EXPECT_NEAR(Cprime, k/(2*dx), 1e-6*k/dx);
+    EXPECT_NEAR(C44, 0, 1e-6*k/dx);
+}
+
+
+TEST(pairwiseForce, latticeModuliScaleAsSigmaOverDx)
+{
+    // At a fixed h/dx and sigma the strength goes as dx^3 (the lattice sums
+    // as 1/dx^4 for s = 1) and the moduli as sigma/dx
+    scalar C[2][2];
+    const scalar dxs[2] = {1e-5, 2e-5};
+    for (label k = 0; k < 2; ++k)
+    {
+        const scalar dx = dxs[k];
+        autoPtr<sphKernel> kernel
+        (
+            sphKernel::New
+            (
+                sphTest::dictFromString("kernel wendlandC2; hByDx 2;"), dx
+            )
+        );
+        const scalar R = kernel->rSupport();
+        scalar sigma1, e1, v1;
+        pairwiseForce::latticeSums(R, dx, sigma1, e1, v1);
+        const scalar s = 0.0728/sigma1;
+        pairwiseForce::latticeModuli
+        (
+            R, dx, s, -s*v1, kernel(), C[k][0], C[k][1]
+        );
+    }
+    for (label m = 0; m < 2; ++m)
+    {
+        EXPECT_GT(mag(C[0][m]), 1) << "modulus " << m;
+        EXPECT_NEAR(C[1][m], 0.5*C[0][m], 1e-6*mag(C[0][m])) << "modulus " << m;
+    }
 }
 
 

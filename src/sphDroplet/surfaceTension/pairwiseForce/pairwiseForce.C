@@ -1,6 +1,7 @@
 #include "pairwiseForce.H"
 #include "sphDictionaryCheck.H"
 #include "mathematicalConstants.H"
+#include "pairLattice.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -138,6 +139,41 @@ void Foam::surfaceTensions::pairwiseForce::calibrate
         << sigma_ << " N/m on the cubic lattice of dx = " << dx << " m;"
         << " bulk virial pressure " << bulkVirial_ << " Pa, offset "
         << -bulkVirial_ << " Pa" << endl;
+
+    // A capillary flow has to shear the cold pair structure (validation
+    // README, the pairwise force's elasticity)
+    scalar C44, Cprime;
+    latticeModuli(range_, dx, strength_, -bulkVirial_, kernel, C44, Cprime);
+    const scalar G = max(mag(C44), mag(Cprime))*dx/sigma_;
+    Info<< "pairwiseForce: shear moduli of that lattice C44 = " << C44
+        << " Pa, (C11 - C12)/2 = " << Cprime << " Pa (negative: the lattice"
+        << " gives way to that shear); the larger is " << G << " sigma/dx,"
+        << " so a drop of R/dx above " << 1/max(G, VSMALL) << " meets a"
+        << " shear stiffness above its capillary pressure sigma/R" << endl;
+}
+
+
+void Foam::surfaceTensions::pairwiseForce::latticeModuli
+(
+    const scalar R,
+    const scalar dx,
+    const scalar s,
+    const scalar pOffset,
+    const sphKernel& kernel,
+    scalar& C44,
+    scalar& Cprime
+)
+{
+    const label nMax = label(std::ceil(max(R, kernel.rSupport())/dx)) + 1;
+    const scalar c = 2*pOffset*pow3(pow3(dx));
+    pairLattice::shearModuli
+    (
+        dx,
+        nMax,
+        [&](const scalar r){ return s*potential1(r, R) + c*kernel.W(r); },
+        C44,
+        Cprime
+    );
 }
 
 

@@ -46,6 +46,9 @@ Description
     changes sigma. On a relaxed drop at R/dx 10 the Laplace pressure is
     34%, 13%, 7.5% low at offset/(rho0 c0^2) = 0.024, 0.006, 0.0015, and 93%
     low at h/dx 2; sphSystem reports the ratio and warns above 0.005.
+    The cold pair structure is elastic, with shear moduli of order sigma/dx
+    (the log reports the start lattice's, latticeModuli), so a drop's
+    capillary flow meets a stiffness R/dx times its sigma/R.
 
     \verbatim
         surfaceTension
@@ -178,6 +181,21 @@ public:
         scalar& sigma1,
         scalar& e1,
         scalar& virial1
+    );
+
+    //- The shear moduli [Pa] (pairLattice.H) of the lattice of spacing dx
+    //  that the force of strength s and range R holds together with the
+    //  equation of state's offset pOffset; the offset acts through the SPH
+    //  pressure gradient as the pair potential 2 pOffset dx^6 W(r)
+    static void latticeModuli
+    (
+        const scalar R,
+        const scalar dx,
+        const scalar s,
+        const scalar pOffset,
+        const sphKernel& kernel,
+        scalar& C44,
+        scalar& Cprime
     );
 
     //- The force magnitude and the potential for s = 1
