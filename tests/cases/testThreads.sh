@@ -5,8 +5,9 @@
 # small collision as it is, with the models of the validation cases (csf
 # with depthCorrection, Morris viscosity, particle shifting) and with
 # pairwiseForce (its cosine in packs), the last two for a few dozen steps.
-# Where the processor has AVX-512, the loops compiled for it equal the
-# portable ones too (SPH_CANDIDATE_FILTER=portable), bit for bit.
+# Where the processor has AVX-512 or AVX2, the loops compiled for it equal
+# the portable ones too (SPH_CANDIDATE_FILTER=portable), bit for bit, and
+# on AVX-512 the AVX2 ones as well (SPH_CANDIDATE_FILTER=avx2).
 . "$(dirname "$0")/common.sh"
 
 S=constant/sphProperties
@@ -62,15 +63,21 @@ do
     sameCloud "$serial/$endTime" "$threaded/$endTime" \
         || fail "$variant: the threaded run differs from the serial one"
     pass "$variant: 2 threads equal 1 thread"
-    if grep -q "neighbour filter: avx512" "$threaded/log.sphDropletFoam"
-    then
-        portable=$(runThreads "$variant" 2 portable) || exit 1
-        grep -q "neighbour filter: portable" "$portable/log.sphDropletFoam" \
-            || fail "$variant: SPH_CANDIDATE_FILTER=portable not taken"
-        sameCloud "$threaded/$endTime" "$portable/$endTime" \
-            || fail "$variant: the AVX-512 loops differ from the portable ones"
-        pass "$variant: the AVX-512 loops equal the portable ones"
-    else
-        echo "$variant: no AVX-512 on this processor, the portable loops only"
-    fi
+    used=$(sed -n 's/.*neighbour filter: \([a-z0-9]*\).*/\1/p' "$threaded/log.sphDropletFoam" | head -1)
+    [ -n "$used" ] || fail "$variant: the log names no neighbour filter"
+    narrower=""
+    case "$used" in
+        avx512) narrower="avx2 portable" ;;
+        avx2) narrower="portable" ;;
+        *) echo "$variant: no AVX2 or AVX-512 on this processor, the portable loops only" ;;
+    esac
+    for cap in $narrower
+    do
+        capped=$(runThreads "$variant" 2 $cap) || exit 1
+        grep -q "neighbour filter: $cap" "$capped/log.sphDropletFoam" \
+            || fail "$variant: SPH_CANDIDATE_FILTER=$cap not taken"
+        sameCloud "$threaded/$endTime" "$capped/$endTime" \
+            || fail "$variant: the $used loops differ from the $cap ones"
+        pass "$variant: the $used loops equal the $cap ones"
+    done
 done

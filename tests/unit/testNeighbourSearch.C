@@ -84,15 +84,13 @@ TEST(cellLinkedList, threadedVisitMatchesSerial)
     }
 }
 
-// The AVX-512 candidate filter selects what the portable one does, in the
+// A vector candidate filter selects what the portable one does, in the
 // same order and with the same r2, bit for bit: ranges of every length
-// (the masked tail), the particle itself inside and outside them
-TEST(candidateFilter, avx512EqualsPortable)
+// (the masked tails), the particle itself inside and outside them
+namespace
 {
-    if (!candidateFilter::avx512Available())
-    {
-        GTEST_SKIP() << "no AVX-512 on this processor";
-    }
+void expectPortable(const candidateFilter::function filter)
+{
     const scalar L = 10e-6, rc = 2.6e-6;
     sphParticles cloud(sphTest::randomCloud(400, L, 3));
     const label n = cloud.size();
@@ -116,7 +114,7 @@ TEST(candidateFilter, avx512EqualsPortable)
                 cloud.x[i], i, cloud.x.cdata(), rBegin, rEnd, 5, rc*rc,
                 nbA.data(), r2A.data()
             );
-            const label kB = candidateFilter::avx512
+            const label kB = filter
             (
                 cloud.x[i], i, cloud.x.cdata(), rBegin, rEnd, 5, rc*rc,
                 nbB.data(), r2B.data()
@@ -132,4 +130,23 @@ TEST(candidateFilter, avx512EqualsPortable)
         }
     }
     EXPECT_GT(nTotal, 100);
+}
+}
+
+TEST(candidateFilter, avx512EqualsPortable)
+{
+    if (!candidateFilter::avx512Available())
+    {
+        GTEST_SKIP() << "no AVX-512 on this processor";
+    }
+    expectPortable(&candidateFilter::avx512);
+}
+
+TEST(candidateFilter, avx2EqualsPortable)
+{
+    if (!candidateFilter::avx2Available())
+    {
+        GTEST_SKIP() << "no AVX2 on this processor";
+    }
+    expectPortable(&candidateFilter::avx2);
 }

@@ -52,7 +52,8 @@ SPH_INLINE scalarPack firstLane(const scalar s)
     return a;
 }
 
-//- a where mask, b elsewhere
+//- a where mask, b elsewhere: by bits, since the compiler lowers ?: on
+//  packs wider than the registers to a branch per lane
 SPH_INLINE scalarPack select
 (
     const maskPack mask,
@@ -60,7 +61,19 @@ SPH_INLINE scalarPack select
     const scalarPack b
 )
 {
-    return mask ? a : b;
+    return reinterpret_cast<scalarPack>
+    (
+        (reinterpret_cast<maskPack>(a) & mask)
+      | (reinterpret_cast<maskPack>(b) & ~mask)
+    );
+}
+
+//- All bits set in lanes 0 .. n-1: compared as doubles, which every x86-64
+//  processor compares in registers (64-bit integers need SSE4.2)
+SPH_INLINE maskPack firstLanes(const label n)
+{
+    const scalarPack lane = {0, 1, 2, 3, 4, 5, 6, 7};
+    return lane < scalar(n);
 }
 
 //- Lane-wise square root (correctly rounded, as std::sqrt)
@@ -85,6 +98,29 @@ struct alignas(64) pairPack
     label j[packWidth];
     label n;
 };
+
+
+//- True where the gathers run on AVX-512 (set with candidateFilter's
+//  choice): there a pack is one register and records are transposed in
+//  registers; on narrower registers the compiler spills the 8-wide
+//  shuffles to the stack, so lanes are loaded one by one from the records
+extern const bool packsInOneRegister;
+
+
+//- Record k of E records as lane k of E packs, one element at a time
+template<int E>
+SPH_INLINE void loadRecordLanes(const scalar* const rec[packWidth], scalarPack out[E])
+{
+    for (int e = 0; e < E; ++e)
+    {
+        scalarPack v = {};
+        for (int l = 0; l < packWidth; ++l)
+        {
+            v[l] = rec[l][e];
+        }
+        out[e] = v;
+    }
+}
 
 
 //- Record k of 8 records of 8 scalars (one cache line each) as lane k of
@@ -173,7 +209,11 @@ SPH_INLINE void neighbourRecords
     {
         rec[l] = reinterpret_cast<const scalar*>(&data[p.j[l]]);
     }
-    if (sizeof(Record) == 8*sizeof(scalar))
+    if (!packsInOneRegister)
+    {
+        loadRecordLanes<sizeof(Record)/sizeof(scalar)>(rec, out);
+    }
+    else if (sizeof(Record) == 8*sizeof(scalar))
     {
         transposeRecords8(rec, out);
     }

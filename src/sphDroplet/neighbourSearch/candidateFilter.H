@@ -9,13 +9,15 @@ Description
     contiguous ranges [rBegin[r], rEnd[r]) of the surrounding cells, those
     with j != i and |x_i - x_j|^2 < r2Max, in order, with their r2.
 
-    Two implementations that select the same candidates in the same order
-    with the same r2, bit for bit: a portable one, and one with AVX-512
-    (eight candidates at a time, the positions loaded as stored and
-    compressed in registers), chosen once when the library loads if the
-    processor has AVX-512F and VL. With it, cellLinkedList's gathers are
-    compiled for AVX-512 as well. SPH_CANDIDATE_FILTER=portable in the
-    environment selects the portable filter and gathers (for measurements).
+    Three implementations that select the same candidates in the same order
+    with the same r2, bit for bit: a portable one, one with AVX-512 (eight
+    candidates at a time, the positions loaded as stored and compressed in
+    registers) and one with AVX2 (four at a time, compressed by a table),
+    the widest the processor has, chosen once when the library loads.
+    With AVX-512, cellLinkedList's gathers are compiled for it as well
+    (with AVX2 they stay on the baseline: measured faster, README).
+    SPH_CANDIDATE_FILTER=portable or avx2 in the environment caps the
+    choice (for measurements).
 
 SourceFiles
     candidateFilter.C
@@ -72,14 +74,30 @@ label avx512
     scalar* __restrict__ nr2
 );
 
+//- Only where avx2Available(): four candidates at a time
+label avx2
+(
+    const vector& xi,
+    const label i,
+    const vector* __restrict__ x,
+    const label* rBegin,
+    const label* rEnd,
+    const label nRanges,
+    const scalar r2Max,
+    label* __restrict__ nb,
+    scalar* __restrict__ nr2
+);
+
 bool avx512Available();
+
+bool avx2Available();
 
 typedef decltype(&portable) function;
 
 //- The implementation in use
 extern const function selected;
 
-//- Its name: "avx512" or "portable"
+//- Its name: "avx512", "avx2" or "portable"
 const char* selectedName();
 
 } // End namespace candidateFilter

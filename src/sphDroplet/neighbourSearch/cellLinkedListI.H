@@ -129,7 +129,6 @@ inline void Foam::cellLinkedList::addNeighbours
         nr2[l] = nr2[0];
     }
     const scalar xi = xp[i].x(), yi = xp[i].y(), zi = xp[i].z();
-    const maskPack lane = {0, 1, 2, 3, 4, 5, 6, 7};
     pairPack p;
     for (label n0 = 0; n0 < k; n0 += packWidth)
     {
@@ -147,7 +146,7 @@ inline void Foam::cellLinkedList::addNeighbours
         p.ry = yi - yj;
         p.rz = zi - zj;
         p.n = min(k - n0, packWidth);
-        p.valid = lane < std::int64_t(p.n);
+        p.valid = firstLanes(p.n);
         acc.addPack(p);
     }
 }

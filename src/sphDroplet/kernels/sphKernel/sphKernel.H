@@ -173,9 +173,12 @@ public:
             scalarPack& F
         ) const
         {
+            // Clamped before the truncation (the same k): the clamp of a
+            // labelPack would be a branch per lane
             const scalarPack s = sqrtLanes(r2)*tableScale_;
-            labelPack k = __builtin_convertvector(s, labelPack);
-            k = k < nTable_ ? k : nTable_;
+            const scalarPack nT = scalarPack{} + scalar(nTable_);
+            const labelPack k =
+                __builtin_convertvector(select(s < nT, s, nT), labelPack);
             const scalarPack t = s - __builtin_convertvector(k, scalarPack);
             const scalar* rec[packWidth];
             for (int l = 0; l < packWidth; ++l)
@@ -183,7 +186,14 @@ public:
                 rec[l] = &table_[k[l]].W;
             }
             scalarPack e[4] = {};
-            transposeRecords4(rec, e);
+            if (packsInOneRegister)
+            {
+                transposeRecords4(rec, e);
+            }
+            else
+            {
+                loadRecordLanes<4>(rec, e);
+            }
             W = e[0] + t*e[2];
             F = e[1] + t*e[3];
         }
