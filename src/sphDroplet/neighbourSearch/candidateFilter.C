@@ -7,6 +7,12 @@
 #include <string>
 #include <immintrin.h>
 
+// The vector filters load the stored positions as packed doubles and write
+// the indices as 32-bit integers
+static_assert(sizeof(Foam::vector) == 3*sizeof(double), "packed vectors");
+static_assert(sizeof(Foam::label) == 4, "32-bit labels");
+
+
 Foam::label Foam::candidateFilter::portable
 (
     const vector& p,
@@ -57,9 +63,6 @@ Foam::label Foam::candidateFilter::avx512
     scalar* __restrict__ nr2
 )
 {
-    static_assert(sizeof(vector) == 3*sizeof(double), "packed vectors");
-    static_assert(sizeof(label) == 4, "32-bit labels");
-
     const __m512d xi = _mm512_set1_pd(p.x());
     const __m512d yi = _mm512_set1_pd(p.y());
     const __m512d zi = _mm512_set1_pd(p.z());
@@ -197,9 +200,6 @@ Foam::label Foam::candidateFilter::avx2
     scalar* __restrict__ nr2
 )
 {
-    static_assert(sizeof(vector) == 3*sizeof(double), "packed vectors");
-    static_assert(sizeof(label) == 4, "32-bit labels");
-
     const __m256d xi = _mm256_set1_pd(p.x());
     const __m256d yi = _mm256_set1_pd(p.y());
     const __m256d zi = _mm256_set1_pd(p.z());
