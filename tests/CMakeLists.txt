@@ -36,7 +36,7 @@ endforeach()
 # Exact restart with each model switched on in turn
 foreach(variant surfaceTension.none surfaceTension.csf surfaceTension.csfCurrentNormals
         surfaceTension.pairwiseForce
-        surfaceTension.areaEnergy
+        surfaceTension.areaEnergy surfaceTension.colourVariation
         viscosity.artificial viscosity.morris viscosity.monaghanCleary
         densityReinitialisation.none densityReinitialisation.summation
         densityReinitialisation.shepard densityReinitialisation.MLS

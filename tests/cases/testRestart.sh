@@ -4,7 +4,8 @@
 #   testRestart.sh            the small collision (MLS, artificial viscosity)
 #   testRestart.sh <variant>  the same with one model switched, run for a
 #                             few dozen steps: surfaceTension.{none,csf,
-#                             csfCurrentNormals,pairwiseForce,areaEnergy}, viscosity.{artificial,morris,
+#                             csfCurrentNormals,pairwiseForce,areaEnergy,
+#                             colourVariation}, viscosity.{artificial,morris,
 #                             monaghanCleary}, densityReinitialisation.{none,
 #                             summation,shepard,MLS}, particleShifting,
 #                             particleShiftingPairwise
@@ -21,7 +22,7 @@ setUp()
     local set=(foamDictionary "$dir/$S" -entry)
     case "$variant" in
         default) return 0 ;;
-        surfaceTension.none|surfaceTension.csf|surfaceTension.pairwiseForce|surfaceTension.areaEnergy)
+        surfaceTension.none|surfaceTension.csf|surfaceTension.pairwiseForce|surfaceTension.areaEnergy|surfaceTension.colourVariation)
             "${set[@]}" surfaceTension -set "{ model $model; sigma 0.0728; }" ;;
         surfaceTension.csfCurrentNormals)
             "${set[@]}" surfaceTension -set "{ model csf; sigma 0.0728; laggedNormals false; }" ;;

@@ -2,10 +2,7 @@
 // the rates, momentum and angular momentum are conserved, the calibration
 // gives sigma per unit area of a lattice face, and the area follows a dilation
 #include "areaEnergy.H"
-#include "sphSystem.H"
-#include "sphKernel.H"
-#include "cellLinkedList.H"
-#include "testHelpers.H"
+#include "surfaceEnergyCases.H"
 #include "mathematicalConstants.H"
 #include <gtest/gtest.h>
 
@@ -15,137 +12,31 @@ using surfaceTensions::areaEnergy;
 namespace
 {
 
-const scalar dx = 1e-6;
+using namespace sphTest;
 
-autoPtr<sphKernel> makeKernel(const word& type = "cubicBSpline")
-{
-    return sphKernel::New
-    (
-        sphTest::dictFromString("kernel " + type + "; hByDx 1.3;"), dx
-    );
-}
+const scalar dx = energyDx;
 
-autoPtr<surfaceTension> makeModelFrom(const std::string& text)
+autoPtr<sphKernel> makeKernel()
 {
-    return surfaceTension::New(sphTest::dictFromString(text), dx);
+    return makeEnergyKernel();
 }
 
 autoPtr<surfaceTension> makeModel(const scalar sigma)
 {
-    const std::string s("sigma " + std::to_string(sigma) + ";");
-    return makeModelFrom("surfaceTension { model areaEnergy; " + s + " }");
+    return makeEnergyModel(modelText("areaEnergy", sigma));
 }
 
-
-//- sphProperties of an inviscid areaEnergy run (Tait with the given extra
-//  entries) with the given density treatment
-std::string inviscidText(const std::string& treatment, const std::string& eos)
+autoPtr<surfaceTension> makeModelFrom(const std::string& text)
 {
-    return
-        "kernel cubicBSpline; hByDx 1.3; densityTreatment " + treatment + ";"
-        " densityReinitialisation { model none; interval 0; }"
-        " XSPH { epsilon 0; } viscosity { model none; }"
-        " internalEnergy true;"
-        " equationOfState { model Tait; rho0 1000; c0 20; gamma 7;" + eos + " }"
-        " surfaceTension { model areaEnergy; sigma 0.0728; }";
+    return makeEnergyModel(text);
 }
 
-//- The inviscid system of the cloud with random velocities (and, with
-//  jitterRho, densities within 1% of rho0), its rates evaluated
-autoPtr<sphSystem> startedInviscid
-(
-    sphParticles&& cloud,
-    const label seed,
-    const bool jitterRho,
-    const std::string& treatment,
-    const std::string& eos
-)
+struct areaBall : ballCase
 {
-    Random rnd(seed);
-    forAll(cloud.x, i)
-    {
-        cloud.U[i] = rnd.sample01<vector>() - vector::uniform(0.5);
-        if (jitterRho)
-        {
-            cloud.rho[i] = 1000*(1 + 0.02*(rnd.sample01<scalar>() - 0.5));
-        }
-    }
-    autoPtr<sphSystem> sph
-    (
-        new sphSystem
-        (
-            sphTest::dictFromString(inviscidText(treatment, eos)),
-            std::move(cloud),
-            dx,
-            boundBox(point::uniform(-1), point::uniform(1))
-        )
-    );
-    sph->start();
-    return sph;
-}
-
-//- A ball of lattice sites of radius R/dx, each moved at random by up to
-//  jitter dx, sorted by the neighbour list
-sphParticles jitteredBall
-(
-    const scalar RbyDx,
-    const scalar jitter,
-    const cellLinkedList&
-)
-{
-    Random rnd(3);
-    const label n = label(RbyDx) + 1;
-    DynamicList<point> pts;
-    for (label a = -n; a <= n; ++a)
-        for (label b = -n; b <= n; ++b)
-            for (label c = -n; c <= n; ++c)
-                if (a*a + b*b + c*c <= sqr(RbyDx))
-                {
-                    pts.append
-                    (
-                        dx*(vector(a, b, c)
-                      + jitter*(rnd.sample01<vector>() - vector::uniform(0.5)))
-                    );
-                }
-    return sphTest::cloudAt(pts, dx);
-}
-
-struct ballCase
-{
-    autoPtr<sphKernel> kernel;
-    cellLinkedList neighbours;
-    sphParticles cloud;
-    autoPtr<surfaceTension> model;
-
-    explicit ballCase(const scalar RbyDx, const scalar jitter)
+    areaBall(const scalar RbyDx, const scalar jitter)
     :
-        kernel(makeKernel()),
-        neighbours(kernel->rSupport()),
-        model(makeModel(0.0728))
-    {
-        cloud = jitteredBall(RbyDx, jitter, neighbours);
-        rebin();
-    }
-
-    //- Re-bin after a move of the particles
-    void rebin()
-    {
-        labelList newToOld;
-        neighbours.build(cloud.x, newToOld);
-        cloud.reorder(newToOld);
-    }
-
-    vectorField forces()
-    {
-        vectorField a(cloud.size(), Zero);
-        model->addAcceleration(cloud, cloud.rho, neighbours, kernel(), a);
-        return cloud.mass*a;
-    }
-
-    scalar energy() const
-    {
-        return model->surfaceEnergy(cloud, neighbours, kernel());
-    }
+        ballCase("areaEnergy", RbyDx, jitter)
+    {}
 };
 
 } // End anonymous namespace
@@ -159,44 +50,22 @@ TEST_P(areaEnergyJitter, kineticPlusInternalPlusSurfaceEnergyIsConserved)
     // kinetic and internal energy against the rate of change of E along
     // the motion (positions by U, volumes by the continuity equation);
     // the larger jitter brings pairs inside the repulsive core
-    autoPtr<sphKernel> kernel(makeKernel());
-    cellLinkedList unused(kernel->rSupport());
-    autoPtr<sphSystem> tSph
+    autoPtr<sphSystem> sph
     (
         startedInviscid
         (
-            jitteredBall(4.5, GetParam(), unused), 5, true, "continuity", ""
+            "areaEnergy", jitteredBall(4.5, GetParam()), 5, true,
+            "continuity", ""
         )
     );
-    const sphSystem& sph = tSph();
-    const sphParticles& c = sph.cloud();
-    const sphTest::rateSums r(sphTest::sumRates(c));
-
-    const scalar eps = 1e-7*dx;
-    auto energyAt = [&](const scalar t)
-    {
-        sphParticles moved(c);
-        moved.x += t*c.U;
-        moved.rho += t*c.drhodt;
-        return sph.surfaceTensionModel().surfaceEnergy
-        (
-            moved, sph.neighbours(), sph.kernel()
-        );
-    };
-    const scalar dEdt = (energyAt(eps) - energyAt(-eps))/(2*eps);
-    ASSERT_GT(mag(dEdt), 0);
-    EXPECT_LT
-    (
-        mag(r.kineticPower + r.internalPower + dEdt),
-        1e-6*(r.powerScale + mag(dEdt))
-    );
+    EXPECT_LT(surfacePowerImbalance(sph()), 1e-6);
 }
 
 INSTANTIATE_TEST_SUITE_P(areaEnergy, areaEnergyJitter, ::testing::Values(0.3, 0.7));
 
 TEST(areaEnergy, conservesLinearAndAngularMomentum)
 {
-    ballCase b(5, 0.4);
+    areaBall b(5, 0.4);
     const vectorField f(b.forces());
     vector F(Zero), T(Zero);
     scalar fScale = 0, tScale = 0;
@@ -289,7 +158,7 @@ TEST(areaEnergy, energyIsUnchangedByADilation)
     // A ball of the lattice and the same ball spread by 2%: the area
     // measure follows the shape, not the particles' spacing, so E changes
     // as the area, by 4%
-    ballCase b(6, 0);
+    areaBall b(6, 0);
     b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
     const scalar E0 = b.energy();
     b.cloud.x *= 1.02;
@@ -317,7 +186,7 @@ TEST(areaEnergy, unknownEntryIsRefusedWithItsName)
 
 TEST(areaEnergy, latticeBallEnergyIsSigmaTimesItsArea)
 {
-    ballCase b(10, 0);
+    areaBall b(10, 0);
     b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
     const scalar R = std::cbrt(3*b.cloud.size()/(4*constant::mathematical::pi))*dx;
     const scalar ratio = b.energy()/(0.0728*4*constant::mathematical::pi*sqr(R));
@@ -331,13 +200,11 @@ TEST(areaEnergy, summationDensityWithClippedTaitIsThePotentialsGradient)
     // tension (pMin 0): the rates derive from the potential
     // U(x) = sum_i m_i e(rho_i(x)) + E(x). Along the motion of a jittered
     // ball, the internal power is dU_int/dt and the kinetic power -dU/dt
-    autoPtr<sphKernel> kernel(makeKernel());
-    cellLinkedList unused(kernel->rSupport());
     autoPtr<sphSystem> tSph
     (
         startedInviscid
         (
-            jitteredBall(4.5, 0.3, unused), 7, false, "numberDensity",
+            "areaEnergy", jitteredBall(4.5, 0.3), 7, false, "numberDensity",
             " pMin 0;"
         )
     );

@@ -1,0 +1,352 @@
+#include "colourVariation.H"
+#include "areaEnergy.H"
+#include "sphDictionaryCheck.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace surfaceTensions
+{
+    defineTypeNameAndDebug(colourVariation, 0);
+    addToRunTimeSelectionTable(surfaceTension, colourVariation, dictionary);
+}
+}
+
+
+Foam::surfaceTensions::colourVariation::colourVariation
+(
+    const dictionary& dict
+)
+:
+    surfaceTension(dict),
+    gridSpacing_(dict.getOrDefault<scalar>("gridSpacing", 0.5)),
+    threshold_(dict.getOrDefault<scalar>("threshold", 0.01)),
+    factor_(0),
+    delta_(0),
+    gridD_(0)
+{
+    sphTools::checkKeywords
+    (
+        dict, {"model", "sigma", "gridSpacing", "threshold", "kernel", "hByDx"}
+    );
+    if (dict.found("kernel") || dict.found("hByDx"))
+    {
+        kernelDict_.add("kernel", dict.get<word>("kernel"));
+        kernelDict_.add("hByDx", dict.get<scalar>("hByDx"));
+        kernelDict_.name() = dict.name();
+    }
+    sigma_ = readSigma(dict);
+    if (!(gridSpacing_ > 0) || gridSpacing_ > 2)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'gridSpacing' in " << dict.name()
+            << " must be in (0, 2], but is " << gridSpacing_ << nl
+            << exit(FatalIOError);
+    }
+    if (!(threshold_ > 0) || threshold_ > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'threshold' in " << dict.name()
+            << " must be in (0, 1], but is " << threshold_ << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+namespace
+{
+
+//- The kernel's F = W'/r and (W'' - F)/r^2 at r, with the limit at r = 0
+inline void kernelFG
+(
+    const Foam::sphKernel& kernel,
+    Foam::scalar r,
+    Foam::scalar& F,
+    Foam::scalar& G
+)
+{
+    r = Foam::max(r, 1e-6*kernel.h());
+    F = kernel.dWdr(r)/r;
+    G = (kernel.d2Wdr2(r) - F)/(r*r);
+}
+
+} // End anonymous namespace
+
+
+Foam::scalar Foam::surfaceTensions::colourVariation::latticeArea
+(
+    const sphKernel& kernel,
+    const scalar dx,
+    const scalar Delta,
+    const scalar delta
+)
+{
+    // m x m nodes across one lattice cell, nodes along the normal from
+    // two supports inside to one outside; sites at x = -a dx, a >= 0
+    const label m = max(label(1), label(std::round(dx/Delta)));
+    const scalar D = dx/m;
+    const scalar rS = kernel.rSupport();
+    const label nMax = label(std::ceil(rS/dx)) + 1;
+    const label aMax = label(std::ceil(3*rS/dx)) + 1;
+    scalar sum = 0;
+    for (label iy = 0; iy < m; ++iy)
+    {
+        for (label iz = 0; iz < m; ++iz)
+        {
+            const scalar y = (iy + 0.5)*D, z = (iz + 0.5)*D;
+            for (scalar xn = -2*rS + 0.5*D; xn < rS + dx; xn += D)
+            {
+                vector g(Zero);
+                for (label a = 0; a <= aMax; ++a)
+                {
+                    for (label b = -nMax; b <= nMax + 1; ++b)
+                    {
+                        for (label c = -nMax; c <= nMax + 1; ++c)
+                        {
+                            const vector r(xn + a*dx, y - b*dx, z - c*dx);
+                            const scalar mr = mag(r);
+                            if (mr < rS)
+                            {
+                                g += pow3(dx)*kernel.dWdr(max(mr, 1e-12))/max(mr, 1e-12)*r;
+                            }
+                        }
+                    }
+                }
+                sum += areaEnergy::phi(mag(g), delta);
+            }
+        }
+    }
+    return sum*pow3(D)/sqr(m*D);
+}
+
+
+void Foam::surfaceTensions::colourVariation::calibrate
+(
+    const scalar dx,
+    const sphKernel& solverKernel
+) const
+{
+    if (kernelDict_.size())
+    {
+        ownKernel_ = sphKernel::New(kernelDict_, dx);
+    }
+    const sphKernel& kernel = colourKernel(solverKernel);
+    delta_ = threshold_/kernel.h();
+    gridD_ = gridSpacing_*dx;
+    factor_ = 1/latticeArea(kernel, dx, gridSpacing_*dx, delta_);
+    Info<< "colourVariation: area factor f = " << factor_ << " from the cubic"
+        << " lattice of dx = " << dx << " m, grid spacing "
+        << gridSpacing_*dx << " m" << endl;
+}
+
+
+template<class Op>
+void Foam::surfaceTensions::colourVariation::forNodes
+(
+    const state& s,
+    const vector& x,
+    const scalar rS,
+    const Op& op
+) const
+{
+    const scalar D = gridD_;
+    const vector d = (x - s.origin)/D;
+    const scalar rD = rS/D;
+    const label i0 = max(label(0), label(std::ceil(d.x() - rD)));
+    const label i1 = min(s.nx - 1, label(std::floor(d.x() + rD)));
+    const label j0 = max(label(0), label(std::ceil(d.y() - rD)));
+    const label j1 = min(s.ny - 1, label(std::floor(d.y() + rD)));
+    const label k0 = max(label(0), label(std::ceil(d.z() - rD)));
+    const label k1 = min(s.nz - 1, label(std::floor(d.z() + rD)));
+    const scalar rS2 = sqr(rS);
+    for (label i = i0; i <= i1; ++i)
+    {
+        for (label j = j0; j <= j1; ++j)
+        {
+            for (label k = k0; k <= k1; ++k)
+            {
+                const vector r(s.origin + D*vector(i, j, k) - x);
+                if (magSqr(r) < rS2) op(s.index(i, j, k), r);
+            }
+        }
+    }
+}
+
+
+Foam::surfaceTensions::colourVariation::state
+Foam::surfaceTensions::colourVariation::evaluate
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const sphKernel& solverKernel
+) const
+{
+    const sphKernel& kernel = colourKernel(solverKernel);
+    const scalar D = gridD_;
+    const scalar rS = kernel.rSupport();
+    state s;
+    s.V = cloud.mass/rho;
+
+    const vector xBar = sum(cloud.mass*cloud.x)/sum(cloud.mass);
+    const vector lo = min(cloud.x) - xBar - vector::one*rS;
+    const vector hi = max(cloud.x) - xBar + vector::one*rS;
+    const vector n0
+    (
+        std::floor(lo.x()/D) - 1, std::floor(lo.y()/D) - 1,
+        std::floor(lo.z()/D) - 1
+    );
+    s.origin = xBar + D*(n0 + 0.5*vector::one);
+    s.nx = label(std::ceil(hi.x()/D) - n0.x()) + 2;
+    s.ny = label(std::ceil(hi.y()/D) - n0.y()) + 2;
+    s.nz = label(std::ceil(hi.z()/D) - n0.z()) + 2;
+    const scalar nNodes = scalar(s.nx)*s.ny*s.nz;
+    if (nNodes > 2e8)
+    {
+        FatalErrorInFunction
+            << "colourVariation: the grid over the cloud would have "
+            << nNodes << " nodes (spacing " << D << " m); the cloud spreads"
+            << " too far for it" << exit(FatalError);
+    }
+
+    // Scattered in one thread, so that the sums do not depend on threads
+    vectorField g(label(nNodes), Zero);
+    forAll(cloud.x, j)
+    {
+        const scalar Vj = s.V[j];
+        forNodes
+        (
+            s, cloud.x[j], rS,
+            [&](const label n, const vector& r)
+            {
+                const scalar mr = max(mag(r), 1e-6*kernel.h());
+                g[n] += (Vj*kernel.dWdr(mr)/mr)*r;
+            }
+        );
+    }
+    s.psi.setSize(g.size());
+    s.q.setSize(g.size());
+    forAll(g, n)
+    {
+        const scalar mg = mag(g[n]);
+        s.psi[n] = areaEnergy::phi(mg, delta_);
+        s.q[n] = g[n]/max(mg, delta_);
+    }
+    return s;
+}
+
+
+void Foam::surfaceTensions::colourVariation::gradients
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const sphKernel& kernel,
+    vectorField& Dx,
+    scalarField& P
+) const
+{
+    prepare(cloud, rho, kernel);
+    const state s(evaluate(cloud, rho, kernel));
+    const scalar sf = sigma_*factor_*pow3(gridD_);
+    const sphKernel& cK = colourKernel(kernel);
+    const scalar rS = cK.rSupport();
+    const label N = cloud.size();
+    Dx.setSize(N);
+    P.setSize(N);
+    #pragma omp parallel for schedule(static)
+    for (label j = 0; j < N; ++j)
+    {
+        vector hq(Zero);
+        scalar gq = 0;
+        forNodes
+        (
+            s, cloud.x[j], rS,
+            [&](const label n, const vector& r)
+            {
+                scalar F, G;
+                kernelFG(cK, mag(r), F, G);
+                const vector& q = s.q[n];
+                const scalar rq = r & q;
+                hq += F*q + (G*rq)*r;
+                gq += F*rq;
+            }
+        );
+        Dx[j] = -sf*s.V[j]*hq;
+        P[j] = -sf*gq;
+    }
+}
+
+
+void Foam::surfaceTensions::colourVariation::addAcceleration
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel,
+    vectorField& dUdt
+) const
+{
+    // D_j = dE/dx_j on the fixed grid, and P_j = - dE/dV_j
+    vectorField Dx;
+    scalarField P;
+    gradients(cloud, rho, kernel, Dx, P);
+    const scalarField V(cloud.mass/rho);
+
+    // The grid follows the centre of mass: a uniform part that makes the
+    // forces sum to zero
+    const vector aBar = sum(Dx)/sum(cloud.mass);
+    const scalarField& m = cloud.mass;
+    forAll(dUdt, j)
+    {
+        dUdt[j] += aBar - Dx[j]/m[j];
+    }
+
+    // P through the pressure gradient of the continuity form (or with the
+    // summation density the number-density form), as in areaEnergy
+    const bool nd = numberDensity_;
+    neighbours.forEachNeighbour
+    (
+        cloud.x, kernel.rSupport2(),
+        [&](const label k, const label j, const vector& rkj, const scalar r2)
+        {
+            scalar Wt, Ft;
+            kernel.WF(r2, Wt, Ft);
+            const scalar cP =
+                nd
+              ? (sqr(V[k])*P[k] + sqr(V[j])*P[j])/m[k]
+              : m[j]*(P[k] + P[j])/(rho[k]*rho[j]);
+            dUdt[k] -= (cP*Ft)*rkj;
+        }
+    );
+}
+
+
+void Foam::surfaceTensions::colourVariation::addPressure
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const cellLinkedList&,
+    const sphKernel& kernel,
+    scalarField& p
+) const
+{
+    vectorField Dx;
+    scalarField P;
+    gradients(cloud, rho, kernel, Dx, P);
+    p += P;
+}
+
+
+Foam::scalar Foam::surfaceTensions::colourVariation::surfaceEnergy
+(
+    const sphParticles& cloud,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel
+) const
+{
+    if (!calibrated(kernel))
+    {
+        return 0;
+    }
+    const state s(evaluate(cloud, cloud.rho, kernel));
+    return sigma_*factor_*pow3(gridD_)*sum(s.psi);
+}

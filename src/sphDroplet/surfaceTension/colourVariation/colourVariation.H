@@ -1,0 +1,197 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Class
+    Foam::surfaceTensions::colourVariation
+
+Description
+    Surface tension as the exact negative gradient of E = sigma A, A the
+    total variation of the particles' colour field measured on a background
+    grid that moves with the centre of mass:
+
+        c(y) = sum_j V_j W(y - x_j),   V_j = m_j/rho_j,
+        G_k  = grad c(y_k) = sum_j V_j grad W(y_k - x_j),
+        y_k  = xBar + (k + 1/2) Delta      (xBar: centre of mass),
+        A    = f Delta^3 sum_k psi(|G_k|),
+
+    psi the Huber function of areaEnergy (threshold delta = threshold/h).
+    By the coarea formula the integral of |grad c| is the mean area of the
+    level sets of c between 0 and 1: a geometric area of the smoothed
+    body, not a sum over the particles, so it does not fall when the
+    particles of a layer sample it more sparsely, which is how the particle
+    measure of areaEnergy loses its area. The grid is only a quadrature:
+    E is a function of the positions and volumes alone, and the force is its
+    gradient,
+
+        D_j = dE/dx_j (grid fixed) = - sigma f Delta^3 V_j sum_k H_kj q_k,
+        m_j a_j = - D_j + (m_j/M) sum_i D_i      (the grid follows xBar),
+        q_k = G_k/max(|G_k|, delta),   H = grad grad W(y_k - x_j),
+
+    plus the surface pressure P_j = - dE/dV_j through the continuity form,
+    as areaEnergy (or the number-density form with numberDensity). The
+    grid's following the centre of mass makes E invariant under
+    translation, so linear momentum is conserved exactly; the grid is not
+    invariant under rotation, so angular momentum is conserved to the
+    quadrature's error. f makes E/A = sigma on the half-space cubic lattice
+    of the set-up spacing.
+
+    \verbatim
+        surfaceTension
+        {
+            model       colourVariation;
+            sigma       0.0728;     // [N/m]
+            gridSpacing 0.5;        // optional: Delta/dx
+            threshold   0.01;       // optional: delta h
+            kernel      cubicBSpline; // optional, with hByDx: the colour's
+            hByDx       2;          // own kernel (default: the solver's)
+        }
+    \endverbatim
+
+SourceFiles
+    colourVariation.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef surfaceTensions_colourVariation_H
+#define surfaceTensions_colourVariation_H
+
+#include "surfaceTension.H"
+
+namespace Foam
+{
+namespace surfaceTensions
+{
+
+class colourVariation
+:
+    public surfaceTension
+{
+    //- Delta/dx and delta h
+    scalar gridSpacing_;
+    scalar threshold_;
+
+    //- The colour's own kernel (entries kernel and hByDx), if given: a
+    //  wider one has less of the lattice's ripple in its gradient
+    dictionary kernelDict_;
+    mutable autoPtr<sphKernel> ownKernel_;
+
+    //- The colour's kernel: its own, or the solver's
+    const sphKernel& colourKernel(const sphKernel& kernel) const
+    {
+        return ownKernel_.valid() ? ownKernel_() : kernel;
+    }
+
+    //- Calibration, on the first call
+    mutable scalar factor_;
+    mutable scalar delta_;
+    mutable scalar gridD_;
+
+    //- The grid and its fields at the current positions
+    struct state
+    {
+        scalarField V;
+        vector origin;          // y of node (0, 0, 0)
+        label nx, ny, nz;
+        scalarField psi;
+        vectorField q;
+        label index(label i, label j, label k) const
+        {
+            return (i*ny + j)*nz + k;
+        }
+    };
+
+    virtual void calibrate(const scalar dx, const sphKernel& kernel) const;
+
+    //- Grid, psi and q, for densities rho
+    state evaluate
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const sphKernel& kernel
+    ) const;
+
+    //- dE/dx at a fixed grid (Dx) and the surface pressure P = - dE/dV
+    void gradients
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const sphKernel& kernel,
+        vectorField& Dx,
+        scalarField& P
+    ) const;
+
+    //- Call op(node index, y - x) for the nodes within the support of x
+    template<class Op>
+    void forNodes
+    (
+        const state& s,
+        const vector& x,
+        const scalar rS,
+        const Op& op
+    ) const;
+
+
+public:
+
+    TypeName("colourVariation");
+
+    explicit colourVariation(const dictionary& dict);
+
+    //- Delta^3 sum psi(|G|)/dx^2 for the half-space cubic lattice of
+    //  spacing dx with V = dx^3, per unit plane area, the grid's nodes
+    //  offset by (1/2) Delta from the lattice's (the area before f)
+    static scalar latticeArea
+    (
+        const sphKernel& kernel,
+        const scalar dx,
+        const scalar Delta,
+        const scalar delta
+    );
+
+    scalar factor() const
+    {
+        return factor_;
+    }
+
+    virtual bool serialOnly() const
+    {
+        return true;
+    }
+
+    virtual label nLoops() const
+    {
+        return 1;
+    }
+
+    virtual void addAcceleration
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel,
+        vectorField& dUdt
+    ) const;
+
+    //- The surface pressure P, which acts as a pressure in the momentum
+    //  equation, is part of the mechanical pressure
+    virtual void addPressure
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel,
+        scalarField& p
+    ) const;
+
+    virtual scalar surfaceEnergy
+    (
+        const sphParticles& cloud,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel
+    ) const;
+};
+
+} // End namespace surfaceTensions
+} // End namespace Foam
+
+#endif

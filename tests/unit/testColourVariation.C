@@ -1,0 +1,213 @@
+// Total-variation surface energy: its force is minus the gradient of the
+// energy, kinetic + internal + surface energy is conserved by the rates,
+// momentum is conserved, and the calibration gives sigma per unit area
+#include "colourVariation.H"
+#include "surfaceEnergyCases.H"
+#include "mathematicalConstants.H"
+#include <gtest/gtest.h>
+
+using namespace Foam;
+using namespace sphTest;
+
+namespace
+{
+
+const word model("colourVariation");
+
+//- Summation densities m n(x) of the cloud, with the analytic kernel
+scalarField summationRho
+(
+    const sphParticles& cloud,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel
+)
+{
+    scalarField n(cloud.size(), kernel.W(0));
+    neighbours.forEachNeighbourSerial
+    (
+        cloud.x, kernel.rSupport2(),
+        [&](const label i, const label, const vector&, const scalar r2)
+        {
+            n[i] += kernel.W(std::sqrt(r2));
+        }
+    );
+    return cloud.mass*n;
+}
+
+} // End anonymous namespace
+
+
+class colourVariationJitter : public ::testing::TestWithParam<scalar> {};
+
+TEST_P(colourVariationJitter, kineticPlusInternalPlusSurfaceEnergyIsConserved)
+{
+    autoPtr<sphSystem> sph
+    (
+        startedInviscid
+        (
+            model, jitteredBall(4.5, GetParam()), 5, true, "continuity", ""
+        )
+    );
+    EXPECT_LT(surfacePowerImbalance(sph()), 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P
+(
+    colourVariation, colourVariationJitter, ::testing::Values(0.3, 0.7)
+);
+
+
+TEST(colourVariation, forceIsMinusTheEnergyGradient)
+{
+    // With the summation volumes V = 1/n(x) the whole force is -dE/dx:
+    // against central differences of E for single particles moved along
+    // each axis (the densities recomputed at the moved positions)
+    ballCase b(model, 4, 0.3);
+    b.model->setNumberDensity(true);
+    b.cloud.rho = summationRho(b.cloud, b.neighbours, b.kernel());
+    b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
+    const vectorField f(b.forces());
+    const scalar eps = 1e-6*energyDx;
+    scalar err = 0, scale = 0;
+    for (const label k : {0, 17, label(b.cloud.size()/2)})
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            scalar E[2];
+            for (const label side : {0, 1})
+            {
+                sphParticles moved(b.cloud);
+                moved.x[k][d] += side ? eps : -eps;
+                moved.rho = summationRho(moved, b.neighbours, b.kernel());
+                E[side] = b.model->surfaceEnergy(moved, b.neighbours, b.kernel());
+            }
+            err = max(err, mag(f[k][d] + (E[1] - E[0])/(2*eps)));
+            scale = max(scale, mag(f[k]));
+        }
+    }
+    ASSERT_GT(scale, 0);
+    EXPECT_LT(err, 1e-5*scale);
+}
+
+
+TEST(colourVariation, conservesLinearMomentum)
+{
+    // Exactly, since the grid follows the centre of mass; the grid is not
+    // isotropic, so the torque is small but not zero
+    ballCase b(model, 5, 0.4);
+    const vectorField f(b.forces());
+    vector F(Zero), T(Zero);
+    scalar fScale = 0, tScale = 0;
+    forAll(f, i)
+    {
+        F += f[i];
+        T += b.cloud.x[i] ^ f[i];
+        fScale += mag(f[i]);
+        tScale += mag(b.cloud.x[i])*mag(f[i]);
+    }
+    ASSERT_GT(fScale, 0);
+    EXPECT_LT(mag(F), 1e-12*fScale);
+    EXPECT_LT(mag(T), 1e-2*tScale);
+}
+
+
+TEST(colourVariation, calibrationGivesSigmaPerFaceArea)
+{
+    // E(n) = d n^3 + a n^2 + b n + c for lattice cubes of n^3 particles:
+    // a is the faces' energy over their area, 6 sigma dx^2, and d that of
+    // the lattice's ripple inside, small
+    const scalar sigma = 0.0728;
+    scalarList E(4);
+    const labelList sides({12, 16, 20, 24});
+    forAll(sides, k)
+    {
+        autoPtr<sphKernel> kernel(makeEnergyKernel());
+        cellLinkedList neighbours(kernel->rSupport());
+        sphParticles cloud(sphParticles::cube(sides[k], energyDx, 1000));
+        labelList newToOld;
+        neighbours.build(cloud.x, newToOld);
+        cloud.reorder(newToOld);
+        autoPtr<surfaceTension> m(makeEnergyModel(modelText(model, sigma)));
+        m->prepare(cloud, cloud.rho, kernel());
+        E[k] = m->surfaceEnergy(cloud, neighbours, kernel());
+    }
+    // Third differences at the step 4: E3 = 6 d 4^3, and the second
+    // difference about n = 16, 20: 4^2 (6 d n + 2 a)
+    const scalar d3 = E[3] - 3*E[2] + 3*E[1] - E[0];
+    const scalar d = d3/(6*64);
+    const scalar a = ((E[2] - 2*E[1] + E[0])/16 - 6*d*16)/2;
+    Info<< "colourVariation: cube faces a = " << a/(6*sigma*sqr(energyDx))
+        << " x 6 sigma dx^2, volume d = " << d/(sigma*sqr(energyDx))
+        << " sigma dx^2" << endl;
+    EXPECT_NEAR(a, 6*sigma*sqr(energyDx), 1e-6*sigma*sqr(energyDx));
+}
+
+
+TEST(colourVariation, latticeBallEnergyIsSigmaTimesItsArea)
+{
+    ballCase b(model, 10, 0);
+    b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
+    const scalar R =
+        std::cbrt(3*b.cloud.size()/(4*constant::mathematical::pi))*energyDx;
+    const scalar A = 4*constant::mathematical::pi*sqr(R);
+    EXPECT_NEAR(b.energy()/(0.0728*A), 1, 0.03);
+}
+
+
+TEST(colourVariation, energyFollowsADilationAsTheArea)
+{
+    ballCase b(model, 6, 0);
+    b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
+    const scalar E0 = b.energy();
+    b.cloud.x *= 1.02;
+    b.cloud.rho /= pow3(1.02);
+    b.rebin();
+    EXPECT_NEAR(b.energy()/E0, sqr(1.02), 0.01);
+}
+
+
+TEST(colourVariation, badEntriesAreRefusedWithTheirNames)
+{
+    for
+    (
+        const std::string entry
+      : {"sigmaa 1;", "gridSpacing 0;", "threshold 2;"}
+    )
+    {
+        std::string msg;
+        try
+        {
+            makeEnergyModel("surfaceTension { model " + model + "; " + entry + " }");
+        }
+        catch (const IOerror& err)
+        {
+            msg = err.message();
+        }
+        const std::string key(entry.substr(0, entry.find(' ')));
+        EXPECT_NE(msg.find(key), std::string::npos) << msg;
+    }
+}
+
+TEST(colourVariationDebug, radialProfile)
+{
+    for (const std::string thr : {"0.01", "0.1", "0.3"})
+    {
+    autoPtr<sphKernel> kernel(makeEnergyKernel());
+    cellLinkedList nb(kernel->rSupport());
+    sphParticles cloud(jitteredBall(10, 0));
+    labelList newToOld; nb.build(cloud.x, newToOld); cloud.reorder(newToOld);
+    autoPtr<surfaceTension> m(makeEnergyModel("surfaceTension { model colourVariation; sigma 0.0728; threshold " + thr + "; }"));
+    vectorField a(cloud.size(), Zero);
+    m->addAcceleration(cloud, cloud.rho, nb, kernel(), a);
+    scalarList fr(12, 0.0); labelList cnt(12, 0);
+    forAll(a, i)
+    {
+        const scalar r = mag(cloud.x[i])/energyDx;
+        const label b = min(label(r), 11);
+        fr[b] += (cloud.mass[i]*a[i] & cloud.x[i])/max(mag(cloud.x[i]), 1e-30);
+        cnt[b]++;
+    }
+    Info<< "threshold " << thr << nl;
+    forAll(fr, b) if (cnt[b]) Info<< "  r/dx " << b << ": n " << cnt[b] << " radial force/(sigma dx) " << fr[b]/cnt[b]/(0.0728*energyDx) << nl;
+    }
+}
