@@ -97,6 +97,8 @@ badCase unknownKeySurfaceTensionNone $S threshold -- -entry surfaceTension -set 
 badCase unknownKeyCsf $S sigam sigma -- -entry surfaceTension -set "{ model csf; sigam 0.07; }"
 badCase unknownKeyPairwiseForce $S range -- -entry surfaceTension -set "{ model pairwiseForce; sigma 0.07; range 2; }"
 badCase unknownKeyAreaEnergy $S coreRadious coreStrength -- -entry surfaceTension -set "{ model areaEnergy; sigma 0.07; coreRadious 0.5; }"
+badCase unknownKeyColourVariation $S gridSpaceing gridSpacing -- -entry surfaceTension -set "{ model colourVariation; sigma 0.07; gridSpaceing 0.5; }"
+badCase badGridSpacing $S gridSpacing -- -entry surfaceTension -set "{ model colourVariation; sigma 0.07; gridSpacing -1; }"
 badCase unknownKeyShifting $S coeff -- -entry particleShifting -set "{ coefficient 0.5; coeff 1; }"
 badCase unknownKeyGuard $S maxSpeed -- -entry runawayGuard -set "{ maxSpeed 10; }"
 

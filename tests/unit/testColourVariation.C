@@ -145,12 +145,14 @@ TEST(colourVariation, calibrationGivesSigmaPerFaceArea)
 
 TEST(colourVariation, latticeBallEnergyIsSigmaTimesItsArea)
 {
+    // The area of the ball, and the lattice's ripple inside it (about
+    // 0.008 sigma dx^2 per particle at the default threshold)
     ballCase b(model, 10, 0);
     b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
     const scalar R =
         std::cbrt(3*b.cloud.size()/(4*constant::mathematical::pi))*energyDx;
     const scalar A = 4*constant::mathematical::pi*sqr(R);
-    EXPECT_NEAR(b.energy()/(0.0728*A), 1, 0.03);
+    EXPECT_NEAR(b.energy()/(0.0728*A), 1.03, 0.01);
 }
 
 
@@ -188,26 +190,3 @@ TEST(colourVariation, badEntriesAreRefusedWithTheirNames)
     }
 }
 
-TEST(colourVariationDebug, radialProfile)
-{
-    for (const std::string thr : {"0.01", "0.1", "0.3"})
-    {
-    autoPtr<sphKernel> kernel(makeEnergyKernel());
-    cellLinkedList nb(kernel->rSupport());
-    sphParticles cloud(jitteredBall(10, 0));
-    labelList newToOld; nb.build(cloud.x, newToOld); cloud.reorder(newToOld);
-    autoPtr<surfaceTension> m(makeEnergyModel("surfaceTension { model colourVariation; sigma 0.0728; threshold " + thr + "; }"));
-    vectorField a(cloud.size(), Zero);
-    m->addAcceleration(cloud, cloud.rho, nb, kernel(), a);
-    scalarList fr(12, 0.0); labelList cnt(12, 0);
-    forAll(a, i)
-    {
-        const scalar r = mag(cloud.x[i])/energyDx;
-        const label b = min(label(r), 11);
-        fr[b] += (cloud.mass[i]*a[i] & cloud.x[i])/max(mag(cloud.x[i]), 1e-30);
-        cnt[b]++;
-    }
-    Info<< "threshold " << thr << nl;
-    forAll(fr, b) if (cnt[b]) Info<< "  r/dx " << b << ": n " << cnt[b] << " radial force/(sigma dx) " << fr[b]/cnt[b]/(0.0728*energyDx) << nl;
-    }
-}

@@ -23,7 +23,8 @@ Foam::surfaceTensions::colourVariation::colourVariation
     threshold_(dict.getOrDefault<scalar>("threshold", 0.01)),
     factor_(0),
     delta_(0),
-    gridD_(0)
+    gridD_(0),
+    tableScale_(0)
 {
     sphTools::checkKeywords
     (
@@ -53,70 +54,67 @@ Foam::surfaceTensions::colourVariation::colourVariation
 }
 
 
-namespace
-{
-
-//- The kernel's F = W'/r and (W'' - F)/r^2 at r, with the limit at r = 0
-inline void kernelFG
-(
-    const Foam::sphKernel& kernel,
-    Foam::scalar r,
-    Foam::scalar& F,
-    Foam::scalar& G
-)
-{
-    r = Foam::max(r, 1e-6*kernel.h());
-    F = kernel.dWdr(r)/r;
-    G = (kernel.d2Wdr2(r) - F)/(r*r);
-}
-
-} // End anonymous namespace
 
 
 Foam::scalar Foam::surfaceTensions::colourVariation::latticeArea
 (
-    const sphKernel& kernel,
+    const scalar rS,
     const scalar dx,
     const scalar Delta,
     const scalar delta
-)
+) const
 {
-    // m x m nodes across one lattice cell, nodes along the normal from
-    // two supports inside to one outside; sites at x = -a dx, a >= 0
+    // m x m nodes across one lattice cell, at (k + 1/2) D from the sites
+    // as in a drop whose centre of mass is a site or a cell's centre; sites
+    // at x = -a dx, a >= 0. The lattice's ripple inside (psi_b per node,
+    // from a period of nodes deep inside) is counted as a volume energy up
+    // to the dividing plane x = dx/2, the rest is the surface's
     const label m = max(label(1), label(std::round(dx/Delta)));
     const scalar D = dx/m;
-    const scalar rS = kernel.rSupport();
     const label nMax = label(std::ceil(rS/dx)) + 1;
-    const label aMax = label(std::ceil(3*rS/dx)) + 1;
-    scalar sum = 0;
+    const label aMax = label(std::ceil(4*rS/dx)) + 2;
+    auto psiAt = [&](const scalar xn, const scalar y, const scalar z)
+    {
+        vector g(Zero);
+        for (label a = 0; a <= aMax; ++a)
+        {
+            for (label b = -nMax; b <= nMax + 1; ++b)
+            {
+                for (label c = -nMax; c <= nMax + 1; ++c)
+                {
+                    const vector r(xn + a*dx, y - b*dx, z - c*dx);
+                    if (magSqr(r) < sqr(rS))
+                    {
+                        scalar F, dF;
+                        tableFG(magSqr(r), F, dF);
+                        g += (pow3(dx)*F)*r;
+                    }
+                }
+            }
+        }
+        return areaEnergy::phi(mag(g), delta);
+    };
+    const label kIn = -label(std::ceil(2*rS/D)) - m;
+    const label kOut = label(std::ceil((rS + dx)/D));
+    scalar sum = 0, bulk = 0;
     for (label iy = 0; iy < m; ++iy)
     {
         for (label iz = 0; iz < m; ++iz)
         {
             const scalar y = (iy + 0.5)*D, z = (iz + 0.5)*D;
-            for (scalar xn = -2*rS + 0.5*D; xn < rS + dx; xn += D)
+            for (label k = kIn; k < kOut; ++k)
             {
-                vector g(Zero);
-                for (label a = 0; a <= aMax; ++a)
-                {
-                    for (label b = -nMax; b <= nMax + 1; ++b)
-                    {
-                        for (label c = -nMax; c <= nMax + 1; ++c)
-                        {
-                            const vector r(xn + a*dx, y - b*dx, z - c*dx);
-                            const scalar mr = mag(r);
-                            if (mr < rS)
-                            {
-                                g += pow3(dx)*kernel.dWdr(max(mr, 1e-12))/max(mr, 1e-12)*r;
-                            }
-                        }
-                    }
-                }
-                sum += areaEnergy::phi(mag(g), delta);
+                sum += psiAt((k + 0.5)*D, y, z);
+            }
+            for (label k = 0; k < m; ++k)
+            {
+                bulk += psiAt((kIn - m + k + 0.5)*D, y, z)/m;
             }
         }
     }
-    return sum*pow3(D)/sqr(m*D);
+    // The nodes from kIn to the plane x = dx/2, one on it counting half
+    const scalar nInside = 0.5*m - kIn;
+    return (sum - bulk*nInside)*pow3(D)/sqr(m*D);
 }
 
 
@@ -133,7 +131,19 @@ void Foam::surfaceTensions::colourVariation::calibrate
     const sphKernel& kernel = colourKernel(solverKernel);
     delta_ = threshold_/kernel.h();
     gridD_ = gridSpacing_*dx;
-    factor_ = 1/latticeArea(kernel, dx, gridSpacing_*dx, delta_);
+
+    // F = W'/r as a function of r^2, linear between the entries: E and
+    // its gradient are then both those of the tabulated kernel
+    const label nTable = 4096;
+    const scalar r2S = sqr(kernel.rSupport());
+    tableScale_ = nTable/r2S;
+    tableF_.setSize(nTable + 2);
+    forAll(tableF_, k)
+    {
+        const scalar r = max(std::sqrt(k/tableScale_), 1e-6*kernel.h());
+        tableF_[k] = k < nTable ? kernel.dWdr(r)/r : 0;
+    }
+    factor_ = 1/latticeArea(kernel.rSupport(), dx, gridD_, delta_);
     Info<< "colourVariation: area factor f = " << factor_ << " from the cubic"
         << " lattice of dx = " << dx << " m, grid spacing "
         << gridSpacing_*dx << " m" << endl;
@@ -208,24 +218,56 @@ Foam::surfaceTensions::colourVariation::evaluate
             << " too far for it" << exit(FatalError);
     }
 
-    // Scattered in one thread, so that the sums do not depend on threads
-    vectorField g(label(nNodes), Zero);
+    // Scattered by slabs along x, two supports thick: the slabs of one
+    // parity write to disjoint nodes, so they run in parallel, and each
+    // node sums its particles in an order that does not depend on threads
+    const label w = label(std::ceil(2*rS/D)) + 1;
+    const label nSlabs = s.nx/w + 1;
+    labelList slabStart(nSlabs + 1, Zero), order(cloud.size());
+    labelList slab(cloud.size());
     forAll(cloud.x, j)
     {
-        const scalar Vj = s.V[j];
-        forNodes
-        (
-            s, cloud.x[j], rS,
-            [&](const label n, const vector& r)
+        slab[j] = min(label((cloud.x[j].x() - s.origin.x())/D)/w, nSlabs - 1);
+        ++slabStart[slab[j] + 1];
+    }
+    for (label b = 0; b < nSlabs; ++b)
+    {
+        slabStart[b + 1] += slabStart[b];
+    }
+    {
+        labelList fill(SubList<label>(slabStart, nSlabs));
+        forAll(cloud.x, j)
+        {
+            order[fill[slab[j]]++] = j;
+        }
+    }
+    vectorField g(label(nNodes), Zero);
+    for (label parity = 0; parity < 2; ++parity)
+    {
+        #pragma omp parallel for schedule(dynamic)
+        for (label b = parity; b < nSlabs; b += 2)
+        {
+            for (label o = slabStart[b]; o < slabStart[b + 1]; ++o)
             {
-                const scalar mr = max(mag(r), 1e-6*kernel.h());
-                g[n] += (Vj*kernel.dWdr(mr)/mr)*r;
+                const label j = order[o];
+                const scalar Vj = s.V[j];
+                forNodes
+                (
+                    s, cloud.x[j], rS,
+                    [&](const label n, const vector& r)
+                    {
+                        scalar F, dF;
+                        tableFG(magSqr(r), F, dF);
+                        g[n] += (Vj*F)*r;
+                    }
+                );
             }
-        );
+        }
     }
     s.psi.setSize(g.size());
     s.q.setSize(g.size());
-    forAll(g, n)
+    #pragma omp parallel for schedule(static)
+    for (label n = 0; n < g.size(); ++n)
     {
         const scalar mg = mag(g[n]);
         s.psi[n] = areaEnergy::phi(mg, delta_);
@@ -262,11 +304,11 @@ void Foam::surfaceTensions::colourVariation::gradients
             s, cloud.x[j], rS,
             [&](const label n, const vector& r)
             {
-                scalar F, G;
-                kernelFG(cK, mag(r), F, G);
+                scalar F, dF;
+                tableFG(magSqr(r), F, dF);
                 const vector& q = s.q[n];
                 const scalar rq = r & q;
-                hq += F*q + (G*rq)*r;
+                hq += F*q + (2*dF*rq)*r;
                 gq += F*rq;
             }
         );

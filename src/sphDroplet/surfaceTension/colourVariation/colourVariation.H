@@ -86,6 +86,20 @@ class colourVariation
     mutable scalar delta_;
     mutable scalar gridD_;
 
+    //- F = W'/r of the colour's kernel at r^2 = k/tableScale
+    mutable scalarList tableF_;
+    mutable scalar tableScale_;
+
+    //- F and dF/d(r^2) from the table (r^2 < rSupport^2)
+    inline void tableFG(const scalar r2, scalar& F, scalar& dF) const
+    {
+        const scalar s = r2*tableScale_;
+        const label k = label(s);
+        dF = (tableF_[k + 1] - tableF_[k])*tableScale_;
+        F = tableF_[k] + (s - k)*(tableF_[k + 1] - tableF_[k]);
+    }
+
+
     //- The grid and its fields at the current positions
     struct state
     {
@@ -138,15 +152,15 @@ public:
     explicit colourVariation(const dictionary& dict);
 
     //- Delta^3 sum psi(|G|)/dx^2 for the half-space cubic lattice of
-    //  spacing dx with V = dx^3, per unit plane area, the grid's nodes
-    //  offset by (1/2) Delta from the lattice's (the area before f)
-    static scalar latticeArea
+    //  spacing dx with V = dx^3, per unit plane area, less the ripple
+    //  inside (the area before f), with the kernel's table
+    scalar latticeArea
     (
-        const sphKernel& kernel,
+        const scalar rS,
         const scalar dx,
         const scalar Delta,
         const scalar delta
-    );
+    ) const;
 
     scalar factor() const
     {

@@ -11,7 +11,7 @@ Description
     \verbatim
         surfaceTension
         {
-            model   csf;        // none | csf | pairwiseForce
+            model   csf;        // none | csf | pairwiseForce | areaEnergy | colourVariation
             sigma   0.0728;     // [N/m]
         }
     \endverbatim
