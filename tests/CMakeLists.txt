@@ -77,6 +77,12 @@ add_test(NAME case.Validation.inviscidDrop
     COMMAND bash ${CASES}/testTutorialCopy.sh
         sphDropletFoam/validation/inviscidDrop --quick
         --targets growth,energy,radius,removed)
+# The total-variation surface energy over 5 capillary times: every target,
+# the 1% level of the kinetic energy too
+add_test(NAME case.Validation.inviscidDropColourVariation
+    COMMAND bash ${CASES}/testTutorialCopy.sh
+        sphDropletFoam/validation/inviscidDrop --quick --model colourVariation
+        --endTime 2.3e-3)
 foreach(tutorial headOnCollision offCentreCollision)
     add_test(NAME case.Tutorial.${tutorial}
         COMMAND bash ${CASES}/testTutorialCopy.sh interFoam/${tutorial} --quick)
