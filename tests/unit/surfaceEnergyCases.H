@@ -7,6 +7,7 @@
 #include "sphKernel.H"
 #include "cellLinkedList.H"
 #include "testHelpers.H"
+#include <utility>
 
 namespace sphTest
 {
@@ -147,6 +148,22 @@ struct ballCase
     scalar energy() const
     {
         return model->surfaceEnergy(cloud, neighbours, kernel());
+    }
+
+    //- |total force|/sum |f| and |total torque|/sum |x||f|
+    std::pair<scalar, scalar> momentumResiduals()
+    {
+        const vectorField f(forces());
+        vector F(Zero), T(Zero);
+        scalar fScale = 0, tScale = 0;
+        forAll(f, i)
+        {
+            F += f[i];
+            T += cloud.x[i] ^ f[i];
+            fScale += mag(f[i]);
+            tScale += mag(cloud.x[i])*mag(f[i]);
+        }
+        return {mag(F)/fScale, mag(T)/tScale};
     }
 };
 

@@ -66,19 +66,9 @@ INSTANTIATE_TEST_SUITE_P(areaEnergy, areaEnergyJitter, ::testing::Values(0.3, 0.
 TEST(areaEnergy, conservesLinearAndAngularMomentum)
 {
     areaBall b(5, 0.4);
-    const vectorField f(b.forces());
-    vector F(Zero), T(Zero);
-    scalar fScale = 0, tScale = 0;
-    forAll(f, i)
-    {
-        F += f[i];
-        T += b.cloud.x[i] ^ f[i];
-        fScale += mag(f[i]);
-        tScale += mag(b.cloud.x[i])*mag(f[i]);
-    }
-    ASSERT_GT(fScale, 0);
-    EXPECT_LT(mag(F), 1e-12*fScale);
-    EXPECT_LT(mag(T), 1e-12*tScale);
+    const std::pair<scalar, scalar> res(b.momentumResiduals());
+    EXPECT_LT(res.first, 1e-12);
+    EXPECT_LT(res.second, 1e-12);
 }
 
 

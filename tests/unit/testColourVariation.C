@@ -95,19 +95,9 @@ TEST(colourVariation, conservesLinearMomentum)
     // Exactly, since the grid follows the centre of mass; the grid is not
     // isotropic, so the torque is small but not zero
     ballCase b(model, 5, 0.4);
-    const vectorField f(b.forces());
-    vector F(Zero), T(Zero);
-    scalar fScale = 0, tScale = 0;
-    forAll(f, i)
-    {
-        F += f[i];
-        T += b.cloud.x[i] ^ f[i];
-        fScale += mag(f[i]);
-        tScale += mag(b.cloud.x[i])*mag(f[i]);
-    }
-    ASSERT_GT(fScale, 0);
-    EXPECT_LT(mag(F), 1e-12*fScale);
-    EXPECT_LT(mag(T), 1e-2*tScale);
+    const std::pair<scalar, scalar> res(b.momentumResiduals());
+    EXPECT_LT(res.first, 1e-12);
+    EXPECT_LT(res.second, 1e-2);
 }
 
 

@@ -168,16 +168,29 @@ Foam::surfaceTensions::areaEnergy::evaluate
             g[i] += (s.V[j]*kernel.dWdr(r)/r)*rij;
         }
     );
-    s.phi.setSize(N);
-    s.q.setSize(N);
+    huberFields(g, delta, s.phi, s.q);
+    return s;
+}
+
+
+void Foam::surfaceTensions::areaEnergy::huberFields
+(
+    const vectorField& g,
+    const scalar delta,
+    scalarField& phiG,
+    vectorField& q
+)
+{
+    const label N = g.size();
+    phiG.setSize(N);
+    q.setSize(N);
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < N; ++i)
     {
         const scalar mg = mag(g[i]);
-        s.phi[i] = phi(mg, delta);
-        s.q[i] = g[i]/max(mg, delta);
+        phiG[i] = phi(mg, delta);
+        q[i] = g[i]/max(mg, delta);
     }
-    return s;
 }
 
 
@@ -229,10 +242,10 @@ void Foam::surfaceTensions::areaEnergy::addAcceleration
             {
                 dUdt[k] += (3*epsCore_*sqr(1 - r/rc)/(rc*r*m[k]))*rkj;
             }
-            const scalar cP =
-                nd
-              ? (sqr(s.V[k])*P[k] + sqr(s.V[j])*P[j])/m[k]
-              : m[j]*(P[k] + P[j])/(rho[k]*rho[j]);
+            const scalar cP = surfacePressureCoefficient
+            (
+                nd, s.V[k], s.V[j], P[k], P[j], m[k], m[j], rho[k], rho[j]
+            );
             dUdt[k] -=
                 (sf*s.V[k]*s.V[j]/m[k])*(F*dq + (G*(rkj & dq))*rkj)
               + (cP*Ft)*rkj;

@@ -264,15 +264,7 @@ Foam::surfaceTensions::colourVariation::evaluate
             }
         }
     }
-    s.psi.setSize(g.size());
-    s.q.setSize(g.size());
-    #pragma omp parallel for schedule(static)
-    for (label n = 0; n < g.size(); ++n)
-    {
-        const scalar mg = mag(g[n]);
-        s.psi[n] = areaEnergy::phi(mg, delta_);
-        s.q[n] = g[n]/max(mg, delta_);
-    }
+    areaEnergy::huberFields(g, delta_, s.psi, s.q);
     return s;
 }
 
@@ -352,10 +344,10 @@ void Foam::surfaceTensions::colourVariation::addAcceleration
         {
             scalar Wt, Ft;
             kernel.WF(r2, Wt, Ft);
-            const scalar cP =
-                nd
-              ? (sqr(V[k])*P[k] + sqr(V[j])*P[j])/m[k]
-              : m[j]*(P[k] + P[j])/(rho[k]*rho[j]);
+            const scalar cP = surfacePressureCoefficient
+            (
+                nd, V[k], V[j], P[k], P[j], m[k], m[j], rho[k], rho[j]
+            );
             dUdt[k] -= (cP*Ft)*rkj;
         }
     );

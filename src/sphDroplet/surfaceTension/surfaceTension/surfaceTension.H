@@ -64,6 +64,25 @@ protected:
     //  numberDensity), not those of the continuity equation
     bool numberDensity_;
 
+    //- The coefficient c of a surface pressure P = -dE/dV between k and j,
+    //  m_k a_k -= m_k c Ft r_kj: the continuity form's pressure gradient,
+    //  or with the summation density the number-density form, so that its
+    //  work is minus the change of E through the volumes V = m/rho
+    static inline scalar surfacePressureCoefficient
+    (
+        const bool numberDensity,
+        const scalar Vk, const scalar Vj,
+        const scalar Pk, const scalar Pj,
+        const scalar mk, const scalar mj,
+        const scalar rhok, const scalar rhoj
+    )
+    {
+        return
+            numberDensity
+          ? (Vk*Vk*Pk + Vj*Vj*Pj)/mk
+          : mj*(Pk + Pj)/(rhok*rhoj);
+    }
+
     //- Calibrate for the spacing dx: a model that calibrates overrides it
     virtual void calibrate(const scalar dx, const sphKernel& kernel) const
     {}
