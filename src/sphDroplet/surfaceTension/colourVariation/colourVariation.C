@@ -21,14 +21,17 @@ Foam::surfaceTensions::colourVariation::colourVariation
     surfaceTension(dict),
     gridSpacing_(dict.getOrDefault<scalar>("gridSpacing", 0.5)),
     threshold_(dict.getOrDefault<scalar>("threshold", 0.01)),
+    deadZone_(dict.getOrDefault<scalar>("deadZone", 0)),
     factor_(0),
     delta_(0),
+    delta0_(0),
     gridD_(0),
     tableScale_(0)
 {
     sphTools::checkKeywords
     (
-        dict, {"model", "sigma", "gridSpacing", "threshold", "kernel", "hByDx"}
+        dict, {"model", "sigma", "gridSpacing", "threshold", "deadZone", "kernel",
+            "hByDx"}
     );
     if (dict.found("kernel") || dict.found("hByDx"))
     {
@@ -42,6 +45,13 @@ Foam::surfaceTensions::colourVariation::colourVariation
         FatalIOErrorInFunction(dict)
             << "Entry 'gridSpacing' in " << dict.name()
             << " must be in (0, 2], but is " << gridSpacing_ << nl
+            << exit(FatalIOError);
+    }
+    if (!(deadZone_ >= 0) || deadZone_ >= 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'deadZone' in " << dict.name()
+            << " must be in [0, 1), but is " << deadZone_ << nl
             << exit(FatalIOError);
     }
     if (!(threshold_ > 0) || threshold_ > 1)
@@ -92,7 +102,7 @@ Foam::scalar Foam::surfaceTensions::colourVariation::latticeArea
                 }
             }
         }
-        return areaEnergy::phi(mag(g), delta);
+        return psiOf(mag(g));
     };
     const label kIn = -label(std::ceil(2*rS/D)) - m;
     const label kOut = label(std::ceil((rS + dx)/D));
@@ -130,6 +140,7 @@ void Foam::surfaceTensions::colourVariation::calibrate
     }
     const sphKernel& kernel = colourKernel(solverKernel);
     delta_ = threshold_/kernel.h();
+    delta0_ = deadZone_/kernel.h();
     gridD_ = gridSpacing_*dx;
 
     // F = W'/r as a function of r^2, linear between the entries: E and
@@ -264,7 +275,14 @@ Foam::surfaceTensions::colourVariation::evaluate
             }
         }
     }
-    areaEnergy::huberFields(g, delta_, s.psi, s.q);
+    s.psi.setSize(g.size());
+    s.q.setSize(g.size());
+    #pragma omp parallel for schedule(static)
+    for (label n = 0; n < g.size(); ++n)
+    {
+        s.psi[n] = psiOf(mag(g[n]));
+        s.q[n] = qOf(g[n]);
+    }
     return s;
 }
 

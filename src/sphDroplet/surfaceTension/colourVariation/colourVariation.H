@@ -14,7 +14,8 @@ Description
         y_k  = xBar + (k + 1/2) Delta      (xBar: centre of mass),
         A    = f Delta^3 sum_k psi(|G_k|),
 
-    psi the Huber function of areaEnergy (threshold delta = threshold/h).
+    psi the Huber function of areaEnergy (threshold delta = threshold/h) of
+    |G| - delta0 (zero below the dead zone delta0 = deadZone/h).
     By the coarea formula the integral of |grad c| is the mean area of the
     level sets of c between 0 and 1: a geometric area of the smoothed
     body, not a sum over the particles, so it does not fall when the
@@ -42,6 +43,8 @@ Description
             sigma       0.0728;     // [N/m]
             gridSpacing 0.5;        // optional: Delta/dx
             threshold   0.01;       // optional: delta h
+            deadZone    0;          // optional: delta0 h, below which
+                                    // |grad c| costs nothing
             kernel      cubicBSpline; // optional, with hByDx: the colour's
             hByDx       2;          // own kernel (default: the solver's)
         }
@@ -56,6 +59,7 @@ SourceFiles
 #define surfaceTensions_colourVariation_H
 
 #include "surfaceTension.H"
+#include "areaEnergy.H"
 
 namespace Foam
 {
@@ -66,9 +70,10 @@ class colourVariation
 :
     public surfaceTension
 {
-    //- Delta/dx and delta h
+    //- Delta/dx, delta h and delta0 h
     scalar gridSpacing_;
     scalar threshold_;
+    scalar deadZone_;
 
     //- The colour's own kernel (entries kernel and hByDx), if given: a
     //  wider one has less of the lattice's ripple in its gradient
@@ -81,9 +86,22 @@ class colourVariation
         return ownKernel_.valid() ? ownKernel_() : kernel;
     }
 
+    //- psi(s) = phi(max(s - delta0, 0)), phi the Huber function of
+    //  threshold delta, and q = psi'(|g|) g/|g|
+    inline scalar psiOf(const scalar s) const
+    {
+        return areaEnergy::phi(max(s - delta0_, scalar(0)), delta_);
+    }
+    inline vector qOf(const vector& g) const
+    {
+        const scalar s = mag(g);
+        return s > delta0_ ? (min((s - delta0_)/delta_, scalar(1))/s)*g : Zero;
+    }
+
     //- Calibration, on the first call
     mutable scalar factor_;
     mutable scalar delta_;
+    mutable scalar delta0_;
     mutable scalar gridD_;
 
     //- F = W'/r of the colour's kernel at r^2 = k/tableScale
