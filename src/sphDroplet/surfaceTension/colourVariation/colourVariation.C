@@ -70,8 +70,7 @@ Foam::scalar Foam::surfaceTensions::colourVariation::latticeArea
 (
     const scalar rS,
     const scalar dx,
-    const scalar Delta,
-    const scalar delta
+    const scalar Delta
 ) const
 {
     // m x m nodes across one lattice cell, at (k + 1/2) D from the sites
@@ -154,7 +153,7 @@ void Foam::surfaceTensions::colourVariation::calibrate
         const scalar r = max(std::sqrt(k/tableScale_), 1e-6*kernel.h());
         tableF_[k] = k < nTable ? kernel.dWdr(r)/r : 0;
     }
-    factor_ = 1/latticeArea(kernel.rSupport(), dx, gridD_, delta_);
+    factor_ = 1/latticeArea(kernel.rSupport(), dx, gridD_);
     Info<< "colourVariation: area factor f = " << factor_ << " from the cubic"
         << " lattice of dx = " << dx << " m, grid spacing "
         << gridSpacing_*dx << " m" << endl;

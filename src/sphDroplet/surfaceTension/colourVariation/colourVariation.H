@@ -26,7 +26,7 @@ Description
 
         D_j = dE/dx_j (grid fixed) = - sigma f Delta^3 V_j sum_k H_kj q_k,
         m_j a_j = - D_j + (m_j/M) sum_i D_i      (the grid follows xBar),
-        q_k = G_k/max(|G_k|, delta),   H = grad grad W(y_k - x_j),
+        q_k = psi'(|G_k|) G_k/|G_k|,   H = grad grad W(y_k - x_j),
 
     plus the surface pressure P_j = - dE/dV_j through the continuity form,
     as areaEnergy (or the number-density form with numberDensity). The
@@ -171,13 +171,12 @@ public:
 
     //- Delta^3 sum psi(|G|)/dx^2 for the half-space cubic lattice of
     //  spacing dx with V = dx^3, per unit plane area, less the ripple
-    //  inside (the area before f), with the kernel's table
+    //  inside (the area before f), with the kernel's table and psi
     scalar latticeArea
     (
         const scalar rS,
         const scalar dx,
-        const scalar Delta,
-        const scalar delta
+        const scalar Delta
     ) const;
 
     scalar factor() const
