@@ -48,6 +48,32 @@ Foam::scalar Foam::sphTools::getPositiveOrDefault
 }
 
 
+Foam::scalar Foam::sphTools::getInRangeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar lo,
+    const bool loIncluded,
+    const scalar hi,
+    const bool hiIncluded
+)
+{
+    const scalar v = dict.getOrDefault<scalar>(key, deflt);
+    const bool above = loIncluded ? v >= lo : v > lo;
+    const bool below = hiIncluded ? v <= hi : v < hi;
+    if (!(above && below))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in " << dict.name()
+            << " must be in " << (loIncluded ? "[" : "(") << lo << ", " << hi
+            << (hiIncluded ? "]" : ")") << ", but is " << v << nl
+            << exit(FatalIOError);
+    }
+    return v;
+}
+
+
 Foam::scalar Foam::sphTools::getPositiveOrWater
 (
     const dictionary& dict,

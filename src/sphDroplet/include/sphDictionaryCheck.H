@@ -34,6 +34,19 @@ scalar getPositiveOrDefault
     const scalar deflt
 );
 
+//- Read a scalar with a default that must lie between lo and hi (each end
+//  included or not), or FatalIOError naming the entry and the interval
+scalar getInRangeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar lo,
+    const bool loIncluded,
+    const scalar hi,
+    const bool hiIncluded
+);
+
 //- Read a positive scalar; if absent, the default of water, logged with
 //  its unit
 scalar getPositiveOrWater

@@ -15,7 +15,13 @@ namespace surfaceTensions
 Foam::surfaceTensions::areaEnergy::areaEnergy(const dictionary& dict)
 :
     surfaceTension(dict),
-    threshold_(dict.getOrDefault<scalar>("threshold", 0.1)),
+    threshold_
+    (
+        sphTools::getInRangeOrDefault
+        (
+            dict, "threshold", 0.1, 0, false, 1, true
+        )
+    ),
     coreRadius_(dict.getOrDefault<scalar>("coreRadius", 0.6)),
     coreStrength_(dict.getOrDefault<scalar>("coreStrength", 4)),
     factor_(0),
@@ -27,13 +33,6 @@ Foam::surfaceTensions::areaEnergy::areaEnergy(const dictionary& dict)
         dict, {"model", "sigma", "threshold", "coreRadius", "coreStrength"}
     );
     sigma_ = readSigma(dict);
-    if (!(threshold_ > 0) || threshold_ > 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'threshold' in " << dict.name()
-            << " must be in (0, 1], but is " << threshold_ << nl
-            << exit(FatalIOError);
-    }
     if (!(coreRadius_ >= 0) || coreRadius_ > 1 || !(coreStrength_ >= 0))
     {
         FatalIOErrorInFunction(dict)
@@ -168,29 +167,16 @@ Foam::surfaceTensions::areaEnergy::evaluate
             g[i] += (s.V[j]*kernel.dWdr(r)/r)*rij;
         }
     );
-    huberFields(g, delta, s.phi, s.q);
-    return s;
-}
-
-
-void Foam::surfaceTensions::areaEnergy::huberFields
-(
-    const vectorField& g,
-    const scalar delta,
-    scalarField& phiG,
-    vectorField& q
-)
-{
-    const label N = g.size();
-    phiG.setSize(N);
-    q.setSize(N);
+    s.phi.setSize(N);
+    s.q.setSize(N);
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < N; ++i)
     {
         const scalar mg = mag(g[i]);
-        phiG[i] = phi(mg, delta);
-        q[i] = g[i]/max(mg, delta);
+        s.phi[i] = phi(mg, delta);
+        s.q[i] = g[i]/max(mg, delta);
     }
+    return s;
 }
 
 

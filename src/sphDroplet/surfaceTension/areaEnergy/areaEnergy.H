@@ -128,15 +128,6 @@ public:
         return s >= delta ? s - 0.5*delta : 0.5*s*s/delta;
     }
 
-    //- phi(|g|) and q = g/max(|g|, delta) of each gradient g
-    static void huberFields
-    (
-        const vectorField& g,
-        const scalar delta,
-        scalarField& phiG,
-        vectorField& q
-    );
-
     //- sum_a V_a phi(|g_a|)/dx^2 over the layers of a half-space cubic
     //  lattice of spacing dx (the area per unit plane area before f), with
     //  V = dx^3 or (summation) the layers' 1/n

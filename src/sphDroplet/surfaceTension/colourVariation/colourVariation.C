@@ -19,9 +19,27 @@ Foam::surfaceTensions::colourVariation::colourVariation
 )
 :
     surfaceTension(dict),
-    gridSpacing_(dict.getOrDefault<scalar>("gridSpacing", 0.5)),
-    threshold_(dict.getOrDefault<scalar>("threshold", 0.01)),
-    deadZone_(dict.getOrDefault<scalar>("deadZone", 0)),
+    gridSpacing_
+    (
+        sphTools::getInRangeOrDefault
+        (
+            dict, "gridSpacing", 0.5, 0, false, 2, true
+        )
+    ),
+    threshold_
+    (
+        sphTools::getInRangeOrDefault
+        (
+            dict, "threshold", 0.01, 0, false, 1, true
+        )
+    ),
+    deadZone_
+    (
+        sphTools::getInRangeOrDefault
+        (
+            dict, "deadZone", 0, 0, true, 1, false
+        )
+    ),
     factor_(0),
     delta_(0),
     delta0_(0),
@@ -40,27 +58,6 @@ Foam::surfaceTensions::colourVariation::colourVariation
         kernelDict_.name() = dict.name();
     }
     sigma_ = readSigma(dict);
-    if (!(gridSpacing_ > 0) || gridSpacing_ > 2)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'gridSpacing' in " << dict.name()
-            << " must be in (0, 2], but is " << gridSpacing_ << nl
-            << exit(FatalIOError);
-    }
-    if (!(deadZone_ >= 0) || deadZone_ >= 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'deadZone' in " << dict.name()
-            << " must be in [0, 1), but is " << deadZone_ << nl
-            << exit(FatalIOError);
-    }
-    if (!(threshold_ > 0) || threshold_ > 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'threshold' in " << dict.name()
-            << " must be in (0, 1], but is " << threshold_ << nl
-            << exit(FatalIOError);
-    }
 }
 
 
