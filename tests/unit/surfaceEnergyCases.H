@@ -31,7 +31,7 @@ inline autoPtr<surfaceTension> makeEnergyModel(const std::string& text)
 }
 
 //- The surfaceTension dictionary of model with sigma
-inline std::string modelText(const word& model, const scalar sigma)
+inline std::string modelText(const std::string& model, const scalar sigma)
 {
     return
         "surfaceTension { model " + model + "; sigma "
@@ -42,7 +42,7 @@ inline std::string modelText(const word& model, const scalar sigma)
 //  entries) with the given density treatment
 inline std::string inviscidText
 (
-    const word& model,
+    const std::string& model,
     const std::string& treatment,
     const std::string& eos
 )
@@ -60,7 +60,7 @@ inline std::string inviscidText
 //  jitterRho, densities within 1% of rho0), its rates evaluated
 inline autoPtr<sphSystem> startedInviscid
 (
-    const word& model,
+    const std::string& model,
     sphParticles&& cloud,
     const label seed,
     const bool jitterRho,
@@ -120,7 +120,7 @@ struct ballCase
     sphParticles cloud;
     autoPtr<surfaceTension> model;
 
-    ballCase(const word& modelName, const scalar RbyDx, const scalar jitter)
+    ballCase(const std::string& modelName, const scalar RbyDx, const scalar jitter)
     :
         kernel(makeEnergyKernel()),
         neighbours(kernel->rSupport()),

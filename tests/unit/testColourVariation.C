@@ -14,6 +14,10 @@ namespace
 
 const word model("colourVariation");
 
+//- The model as it is by default and with levels: every property holds for
+//  both
+const std::string windowed("colourVariation; levels (0.8 0.95)");
+
 //- Summation densities m n(x) of the cloud, with the analytic kernel
 scalarField summationRho
 (
@@ -37,7 +41,10 @@ scalarField summationRho
 } // End anonymous namespace
 
 
-class colourVariationJitter : public ::testing::TestWithParam<scalar> {};
+class colourVariationJitter
+:
+    public ::testing::TestWithParam<std::tuple<std::string, scalar>>
+{};
 
 TEST_P(colourVariationJitter, kineticPlusInternalPlusSurfaceEnergyIsConserved)
 {
@@ -45,7 +52,9 @@ TEST_P(colourVariationJitter, kineticPlusInternalPlusSurfaceEnergyIsConserved)
     (
         startedInviscid
         (
-            model, jitteredBall(4.5, GetParam()), 5, true, "continuity", ""
+            std::get<0>(GetParam()),
+            jitteredBall(4.5, std::get<1>(GetParam())), 5, true, "continuity",
+            ""
         )
     );
     EXPECT_LT(surfacePowerImbalance(sph()), 1e-6);
@@ -53,16 +62,30 @@ TEST_P(colourVariationJitter, kineticPlusInternalPlusSurfaceEnergyIsConserved)
 
 INSTANTIATE_TEST_SUITE_P
 (
-    colourVariation, colourVariationJitter, ::testing::Values(0.3, 0.7)
+    colourVariation, colourVariationJitter,
+    ::testing::Combine
+    (
+        ::testing::Values(std::string(model), windowed),
+        ::testing::Values(0.3, 0.7)
+    )
 );
 
 
-TEST(colourVariation, forceIsMinusTheEnergyGradient)
+class colourVariationModel : public ::testing::TestWithParam<std::string> {};
+
+INSTANTIATE_TEST_SUITE_P
+(
+    colourVariation, colourVariationModel,
+    ::testing::Values(std::string(model), windowed)
+);
+
+
+TEST_P(colourVariationModel, forceIsMinusTheEnergyGradient)
 {
     // With the summation volumes V = 1/n(x) the whole force is -dE/dx:
     // against central differences of E for single particles moved along
     // each axis (the densities recomputed at the moved positions)
-    ballCase b(model, 4, 0.3);
+    ballCase b(GetParam(), 4, 0.3);
     b.model->setNumberDensity(true);
     b.cloud.rho = summationRho(b.cloud, b.neighbours, b.kernel());
     b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
@@ -90,18 +113,18 @@ TEST(colourVariation, forceIsMinusTheEnergyGradient)
 }
 
 
-TEST(colourVariation, conservesLinearMomentum)
+TEST_P(colourVariationModel, conservesLinearMomentum)
 {
     // Exactly, since the grid follows the centre of mass; the grid is not
     // isotropic, so the torque is small but not zero
-    ballCase b(model, 5, 0.4);
+    ballCase b(GetParam(), 5, 0.4);
     const std::pair<scalar, scalar> res(b.momentumResiduals());
     EXPECT_LT(res.first, 1e-12);
     EXPECT_LT(res.second, 1e-2);
 }
 
 
-TEST(colourVariation, calibrationGivesSigmaPerFaceArea)
+TEST_P(colourVariationModel, calibrationGivesSigmaPerFaceArea)
 {
     // E(n) = d n^3 + a n^2 + b n + c for lattice cubes of n^3 particles:
     // a is the faces' energy over their area, 6 sigma dx^2, and d that of
@@ -117,7 +140,10 @@ TEST(colourVariation, calibrationGivesSigmaPerFaceArea)
         labelList newToOld;
         neighbours.build(cloud.x, newToOld);
         cloud.reorder(newToOld);
-        autoPtr<surfaceTension> m(makeEnergyModel(modelText(model, sigma)));
+        autoPtr<surfaceTension> m
+        (
+            makeEnergyModel(modelText(GetParam(), sigma))
+        );
         m->prepare(cloud, cloud.rho, kernel());
         E[k] = m->surfaceEnergy(cloud, neighbours, kernel());
     }
@@ -133,22 +159,24 @@ TEST(colourVariation, calibrationGivesSigmaPerFaceArea)
 }
 
 
-TEST(colourVariation, latticeBallEnergyIsSigmaTimesItsArea)
+TEST_P(colourVariationModel, latticeBallEnergyIsSigmaTimesItsArea)
 {
-    // The area of the ball, and the lattice's ripple inside it (about
-    // 0.008 sigma dx^2 per particle at the default threshold)
-    ballCase b(model, 10, 0);
+    // The area of the ball, and by default the lattice's ripple inside it
+    // (about 0.008 sigma dx^2 per particle at the default threshold), which
+    // the levels leave out
+    ballCase b(GetParam(), 10, 0);
     b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
     const scalar R =
         std::cbrt(3*b.cloud.size()/(4*constant::mathematical::pi))*energyDx;
     const scalar A = 4*constant::mathematical::pi*sqr(R);
-    EXPECT_NEAR(b.energy()/(0.0728*A), 1.03, 0.01);
+    const scalar expected = GetParam() == windowed ? 1.0 : 1.03;
+    EXPECT_NEAR(b.energy()/(0.0728*A), expected, 0.01);
 }
 
 
-TEST(colourVariation, energyFollowsADilationAsTheArea)
+TEST_P(colourVariationModel, energyFollowsADilationAsTheArea)
 {
-    ballCase b(model, 6, 0);
+    ballCase b(GetParam(), 6, 0);
     b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
     const scalar E0 = b.energy();
     b.cloud.x *= 1.02;
@@ -163,7 +191,10 @@ TEST(colourVariation, badEntriesAreRefusedWithTheirNames)
     for
     (
         const std::string entry
-      : {"sigmaa 1;", "gridSpacing 0;", "threshold 2;"}
+      : {
+            "sigmaa 1;", "gridSpacing 0;", "threshold 2;",
+            "levels (0.5 0.4);", "levels (0.2);"
+        }
     )
     {
         std::string msg;

@@ -40,6 +40,8 @@ Foam::surfaceTensions::colourVariation::colourVariation
             dict, "deadZone", 0, 0, true, 1, false
         )
     ),
+    levelA_(0),
+    levelB_(0),
     factor_(0),
     delta_(0),
     delta0_(0),
@@ -49,8 +51,24 @@ Foam::surfaceTensions::colourVariation::colourVariation
     sphTools::checkKeywords
     (
         dict, {"model", "sigma", "gridSpacing", "threshold", "deadZone", "kernel",
-            "hByDx"}
+            "hByDx", "levels"}
     );
+    if (dict.found("levels"))
+    {
+        const scalarList ab(dict.get<scalarList>("levels"));
+        if
+        (
+            ab.size() != 2
+         || !(ab[0] > 0.5 && ab[0] < ab[1] && ab[1] < 1)
+        )
+        {
+            FatalIOErrorInFunction(dict)
+                << "levels " << ab << " in " << dict.name()
+                << ": give (a b) with 1/2 < a < b < 1" << exit(FatalIOError);
+        }
+        levelA_ = ab[0];
+        levelB_ = ab[1];
+    }
     if (dict.found("kernel") || dict.found("hByDx"))
     {
         kernelDict_.add("kernel", dict.get<word>("kernel"));
@@ -61,100 +79,6 @@ Foam::surfaceTensions::colourVariation::colourVariation
 }
 
 
-
-
-Foam::scalar Foam::surfaceTensions::colourVariation::latticeArea
-(
-    const scalar rS,
-    const scalar dx,
-    const scalar Delta
-) const
-{
-    // m x m nodes across one lattice cell, at (k + 1/2) D from the sites
-    // as in a drop whose centre of mass is a site or a cell's centre; sites
-    // at x = -a dx, a >= 0. The lattice's ripple inside (psi_b per node,
-    // from a period of nodes deep inside) is counted as a volume energy up
-    // to the dividing plane x = dx/2, the rest is the surface's
-    const label m = max(label(1), label(std::round(dx/Delta)));
-    const scalar D = dx/m;
-    const label nMax = label(std::ceil(rS/dx)) + 1;
-    const label aMax = label(std::ceil(4*rS/dx)) + 2;
-    auto psiAt = [&](const scalar xn, const scalar y, const scalar z)
-    {
-        vector g(Zero);
-        for (label a = 0; a <= aMax; ++a)
-        {
-            for (label b = -nMax; b <= nMax + 1; ++b)
-            {
-                for (label c = -nMax; c <= nMax + 1; ++c)
-                {
-                    const vector r(xn + a*dx, y - b*dx, z - c*dx);
-                    if (magSqr(r) < sqr(rS))
-                    {
-                        scalar F, dF;
-                        tableFG(magSqr(r), F, dF);
-                        g += (pow3(dx)*F)*r;
-                    }
-                }
-            }
-        }
-        return psiOf(mag(g));
-    };
-    const label kIn = -label(std::ceil(2*rS/D)) - m;
-    const label kOut = label(std::ceil((rS + dx)/D));
-    scalar sum = 0, bulk = 0;
-    for (label iy = 0; iy < m; ++iy)
-    {
-        for (label iz = 0; iz < m; ++iz)
-        {
-            const scalar y = (iy + 0.5)*D, z = (iz + 0.5)*D;
-            for (label k = kIn; k < kOut; ++k)
-            {
-                sum += psiAt((k + 0.5)*D, y, z);
-            }
-            for (label k = 0; k < m; ++k)
-            {
-                bulk += psiAt((kIn - m + k + 0.5)*D, y, z)/m;
-            }
-        }
-    }
-    // The nodes from kIn to the plane x = dx/2, one on it counting half
-    const scalar nInside = 0.5*m - kIn;
-    return (sum - bulk*nInside)*pow3(D)/sqr(m*D);
-}
-
-
-void Foam::surfaceTensions::colourVariation::calibrate
-(
-    const scalar dx,
-    const sphKernel& solverKernel
-) const
-{
-    if (kernelDict_.size())
-    {
-        ownKernel_ = sphKernel::New(kernelDict_, dx);
-    }
-    const sphKernel& kernel = colourKernel(solverKernel);
-    delta_ = threshold_/kernel.h();
-    delta0_ = deadZone_/kernel.h();
-    gridD_ = gridSpacing_*dx;
-
-    // F = W'/r as a function of r^2, linear between the entries: E and
-    // its gradient are then both those of the tabulated kernel
-    const label nTable = 4096;
-    const scalar r2S = sqr(kernel.rSupport());
-    tableScale_ = nTable/r2S;
-    tableF_.setSize(nTable + 2);
-    forAll(tableF_, k)
-    {
-        const scalar r = max(std::sqrt(k/tableScale_), 1e-6*kernel.h());
-        tableF_[k] = k < nTable ? kernel.dWdr(r)/r : 0;
-    }
-    factor_ = 1/latticeArea(kernel.rSupport(), dx, gridD_);
-    Info<< "colourVariation: area factor f = " << factor_ << " from the cubic"
-        << " lattice of dx = " << dx << " m, grid spacing "
-        << gridSpacing_*dx << " m" << endl;
-}
 
 
 template<class Op>
@@ -248,7 +172,9 @@ Foam::surfaceTensions::colourVariation::evaluate
             order[fill[slab[j]]++] = j;
         }
     }
+    const bool levels = levelB_ > 0;
     vectorField g(label(nNodes), Zero);
+    scalarField c(levels ? label(nNodes) : 0, Zero);
     for (label parity = 0; parity < 2; ++parity)
     {
         #pragma omp parallel for schedule(dynamic)
@@ -263,9 +189,10 @@ Foam::surfaceTensions::colourVariation::evaluate
                     s, cloud.x[j], rS,
                     [&](const label n, const vector& r)
                     {
-                        scalar F, dF;
-                        tableFG(magSqr(r), F, dF);
+                        scalar W, F, dF;
+                        tableWFG(magSqr(r), W, F, dF);
                         g[n] += (Vj*F)*r;
+                        if (levels) c[n] += Vj*W;
                     }
                 );
             }
@@ -273,11 +200,24 @@ Foam::surfaceTensions::colourVariation::evaluate
     }
     s.psi.setSize(g.size());
     s.q.setSize(g.size());
+    s.s2.setSize(c.size());
     #pragma omp parallel for schedule(static)
     for (label n = 0; n < g.size(); ++n)
     {
-        s.psi[n] = psiOf(mag(g[n]));
-        s.q[n] = qOf(g[n]);
+        if (levels)
+        {
+            scalar S1, S2;
+            window(c[n], S1, S2);
+            const vector u(qOf(S1*g[n]));
+            s.psi[n] = psiOf(S1*mag(g[n]));
+            s.q[n] = S1*u;
+            s.s2[n] = S2*(u & g[n]);
+        }
+        else
+        {
+            s.psi[n] = psiOf(mag(g[n]));
+            s.q[n] = qOf(g[n]);
+        }
     }
     return s;
 }
@@ -300,6 +240,7 @@ void Foam::surfaceTensions::colourVariation::gradients
     const label N = cloud.size();
     Dx.setSize(N);
     P.setSize(N);
+    const bool levels = s.s2.size();
     #pragma omp parallel for schedule(static)
     for (label j = 0; j < N; ++j)
     {
@@ -310,12 +251,17 @@ void Foam::surfaceTensions::colourVariation::gradients
             s, cloud.x[j], rS,
             [&](const label n, const vector& r)
             {
-                scalar F, dF;
-                tableFG(magSqr(r), F, dF);
+                scalar W, F, dF;
+                tableWFG(magSqr(r), W, F, dF);
                 const vector& q = s.q[n];
                 const scalar rq = r & q;
                 hq += F*q + (2*dF*rq)*r;
                 gq += F*rq;
+                if (levels)
+                {
+                    hq += (s.s2[n]*F)*r;
+                    gq += s.s2[n]*W;
+                }
             }
         );
         Dx[j] = -sf*s.V[j]*hq;

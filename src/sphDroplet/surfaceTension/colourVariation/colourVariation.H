@@ -36,6 +36,13 @@ Description
     quadrature's error. f makes E/A = sigma on the half-space cubic lattice
     of the set-up spacing.
 
+    With levels (a b), G_k = S'(c_k) grad c(y_k), S' = 1 from c = 1 - a to
+    a and falling smoothly to 0 at 1 - b and b: E is then the mean area of
+    the level sets of c between 1 - b and b only, which lie in the surface
+    layer, so the bulk's disorder (c near 1) carries neither energy nor
+    force. The chain rule through c adds
+    S''(c_k) (q_k . grad c_k) grad W to the force and W to the pressure.
+
     \verbatim
         surfaceTension
         {
@@ -45,6 +52,8 @@ Description
             threshold   0.01;       // optional: delta h
             deadZone    0;          // optional: delta0 h, below which
                                     // |grad c| costs nothing
+            levels      (0.8 0.95); // optional: measure only the level
+                                    // sets of c from 1 - b to b
             kernel      cubicBSpline; // optional, with hByDx: the colour's
             hByDx       2;          // own kernel (default: the solver's)
         }
@@ -75,6 +84,32 @@ class colourVariation
     scalar threshold_;
     scalar deadZone_;
 
+    //- The level sets measured, a and b (b = 0: all of them)
+    scalar levelA_;
+    scalar levelB_;
+
+    //- S'(c) and S''(c): S' = 1 from 1 - a to a, and 0 below 1 - b and
+    //  above b, joined by the smootherstep (1 and 0 without levels); its
+    //  symmetry about 1/2 puts the mean level where the flat surface has it
+    inline void window(const scalar c, scalar& S1, scalar& S2) const
+    {
+        const scalar l = levelB_ - levelA_;
+        const scalar t = (mag(c - 0.5) - (levelA_ - 0.5))/l;
+        if (levelB_ <= 0 || t <= 0)
+        {
+            S1 = 1;
+            S2 = 0;
+            return;
+        }
+        if (t >= 1)
+        {
+            S1 = S2 = 0;
+            return;
+        }
+        S1 = 1 - pow3(t)*(10 - 15*t + 6*sqr(t));
+        S2 = -sign(c - 0.5)*30*sqr(t)*sqr(1 - t)/l;
+    }
+
     //- The colour's own kernel (entries kernel and hByDx), if given: a
     //  wider one has less of the lattice's ripple in its gradient
     dictionary kernelDict_;
@@ -104,8 +139,10 @@ class colourVariation
     mutable scalar delta0_;
     mutable scalar gridD_;
 
-    //- F = W'/r of the colour's kernel at r^2 = k/tableScale
+    //- F = W'/r of the colour's kernel at r^2 = k/tableScale, and W, the
+    //  integral of the linear F, so that grad W = F r exactly
     mutable scalarList tableF_;
+    mutable scalarList tableW_;
     mutable scalar tableScale_;
 
     //- F and dF/d(r^2) from the table (r^2 < rSupport^2)
@@ -117,6 +154,23 @@ class colourVariation
         F = tableF_[k] + (s - k)*(tableF_[k + 1] - tableF_[k]);
     }
 
+    //- W as well
+    inline void tableWFG
+    (
+        const scalar r2,
+        scalar& W,
+        scalar& F,
+        scalar& dF
+    ) const
+    {
+        const scalar s = r2*tableScale_;
+        const label k = label(s);
+        const scalar t = s - k, d = tableF_[k + 1] - tableF_[k];
+        dF = d*tableScale_;
+        F = tableF_[k] + t*d;
+        W = tableW_[k] + 0.5*t*(tableF_[k] + 0.5*t*d)/tableScale_;
+    }
+
 
     //- The grid and its fields at the current positions
     struct state
@@ -125,7 +179,8 @@ class colourVariation
         vector origin;          // y of node (0, 0, 0)
         label nx, ny, nz;
         scalarField psi;
-        vectorField q;
+        vectorField q;      // S' psi'(|G|) G/|G|
+        scalarField s2;     // S'' psi'(|G|) G/|G| . grad c (levels only)
         label index(label i, label j, label k) const
         {
             return (i*ny + j)*nz + k;
