@@ -30,6 +30,18 @@ def readList(path):
     return vals.reshape(n, -1) if n and len(vals) > n else vals
 
 
+def writeVectors(path, values):
+    """Replace the values of a lagrangian vector field, its header kept"""
+    with open(path) as f:
+        text = f.read()
+    end = text.index("}", text.index("FoamFile")) + 1
+    body = "".join("(%.17g %.17g %.17g)\n" % tuple(v) for v in values)
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text[:end] + "\n\n%d\n(\n%s)\n" % (len(values), body))
+    os.replace(tmp, path)
+
+
 def timeDirs(case):
     """[(time, folder name)] of the time folders of a case, in order"""
     out = []
