@@ -99,6 +99,7 @@ badCase unknownKeyPairwiseForce $S range -- -entry surfaceTension -set "{ model 
 badCase unknownKeyAreaEnergy $S coreRadious coreStrength -- -entry surfaceTension -set "{ model areaEnergy; sigma 0.07; coreRadious 0.5; }"
 badCase unknownKeyColourVariation $S gridSpaceing gridSpacing -- -entry surfaceTension -set "{ model colourVariation; sigma 0.07; gridSpaceing 0.5; }"
 badCase badGridSpacing $S gridSpacing -- -entry surfaceTension -set "{ model colourVariation; sigma 0.07; gridSpacing -1; }"
+badCase badLevels $S levels -- -entry surfaceTension -set "{ model colourVariation; sigma 0.07; levels (0.4 0.9); }"
 badCase unknownKeyShifting $S coeff -- -entry particleShifting -set "{ coefficient 0.5; coeff 1; }"
 badCase unknownKeyGuard $S maxSpeed -- -entry runawayGuard -set "{ maxSpeed 10; }"
 
