@@ -94,8 +94,8 @@ class colourVariation
     inline void window(const scalar c, scalar& S1, scalar& S2) const
     {
         const scalar l = levelB_ - levelA_;
-        const scalar t = (mag(c - 0.5) - (levelA_ - 0.5))/l;
-        if (levelB_ <= 0 || t <= 0)
+        const scalar t = levelB_ > 0 ? (mag(c - 0.5) - (levelA_ - 0.5))/l : 0;
+        if (t <= 0)
         {
             S1 = 1;
             S2 = 0;
