@@ -190,9 +190,16 @@ Foam::surfaceTensions::colourVariation::evaluate
                     [&](const label n, const vector& r)
                     {
                         scalar W, F, dF;
-                        tableWFG(magSqr(r), W, F, dF);
+                        if (levels)
+                        {
+                            tableWFG(magSqr(r), W, F, dF);
+                            c[n] += Vj*W;
+                        }
+                        else
+                        {
+                            tableFG(magSqr(r), F, dF);
+                        }
                         g[n] += (Vj*F)*r;
-                        if (levels) c[n] += Vj*W;
                     }
                 );
             }
@@ -252,16 +259,20 @@ void Foam::surfaceTensions::colourVariation::gradients
             [&](const label n, const vector& r)
             {
                 scalar W, F, dF;
-                tableWFG(magSqr(r), W, F, dF);
+                if (levels)
+                {
+                    tableWFG(magSqr(r), W, F, dF);
+                    hq += (s.s2[n]*F)*r;
+                    gq += s.s2[n]*W;
+                }
+                else
+                {
+                    tableFG(magSqr(r), F, dF);
+                }
                 const vector& q = s.q[n];
                 const scalar rq = r & q;
                 hq += F*q + (2*dF*rq)*r;
                 gq += F*rq;
-                if (levels)
-                {
-                    hq += (s.s2[n]*F)*r;
-                    gq += s.s2[n]*W;
-                }
             }
         );
         Dx[j] = -sf*s.V[j]*hq;
