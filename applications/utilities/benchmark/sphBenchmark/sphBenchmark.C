@@ -25,6 +25,11 @@ Description
                       field of the cubes), c0 200 m/s, so that its pressure
                       offset (3.3 sigma/dx) is 0.004 rho0 c0^2 at the
                       benchmark's spacing
+      colourVariation the staticDrop case with colourVariation, no
+                      shifting and no density re-initialisation (as the
+                      validation README runs it); colourVariationWendland
+                      the same with Wendland C2 at h/dx 2 (1e4 cube and
+                      the two drops only)
     The tutorials' dictionaries are read from $SPH_PROJECT_DIR/tutorials,
     so the figures follow the files.
 
@@ -125,6 +130,27 @@ dictionary configuration(const std::string& name)
             pairwise.add("sigma", 0.0728);
             dict.set("surfaceTension", pairwise);
             dict.subDict("equationOfState").set("c0", 200.0);
+        }
+        return dict;
+    }
+    if (name.compare(0, 15, "colourVariation") == 0)
+    {
+        // The staticDrop case as the validation README runs colourVariation:
+        // no shifting, no density re-initialisation
+        dictionary dict(tutorialDict("validation/staticDrop"));
+        dictionary cv;
+        cv.add("model", word("colourVariation"));
+        cv.add("sigma", 0.0728);
+        dict.set("surfaceTension", cv);
+        dict.remove("particleShifting");
+        dictionary none;
+        none.add("model", word("none"));
+        none.add("interval", 0);
+        dict.set("densityReinitialisation", none);
+        if (name == "colourVariationWendland")
+        {
+            dict.set("kernel", word("wendlandC2"));
+            dict.set("hByDx", 2.0);
         }
         return dict;
     }
@@ -258,9 +284,9 @@ void BM_headOnCoalescenceStep
 // Cubes of 22^3 = 1.06e4, 47^3 = 1.04e5 and 100^3 = 1e6 particles and the
 // two drops, on 1 and 2 threads, for each configuration; wall time (the
 // steps run on several threads). Names: BM_<geometry>/<configuration>/...
-#define SPH_BENCHMARKS(config)                                                \
+#define SPH_BENCHMARKS_ON(config, ...)                                        \
     BENCHMARK_CAPTURE(BM_cubeStep, config, #config)                           \
-        ->ArgsProduct({{22, 47, 100}, {1, 2}})                                \
+        ->ArgsProduct({{__VA_ARGS__}, {1, 2}})                                \
         ->Unit(benchmark::kMillisecond)                                       \
         ->UseRealTime()                                                       \
         ->MinTime(2.0);                                                       \
@@ -269,12 +295,18 @@ void BM_headOnCoalescenceStep
         ->Unit(benchmark::kMillisecond)                                       \
         ->UseRealTime()                                                       \
         ->MinTime(2.0)
+#define SPH_BENCHMARKS(config) SPH_BENCHMARKS_ON(config, 22, 47, 100)
 
 SPH_BENCHMARKS(paper);
 SPH_BENCHMARKS(tutorial);
 SPH_BENCHMARKS(tutorialNoSurfaceForce);
 SPH_BENCHMARKS(staticDrop);
 SPH_BENCHMARKS(staticDropPairwise);
+
+// The grid surface force costs several times a pair loop: the small cube and
+// the two drops only
+SPH_BENCHMARKS_ON(colourVariation, 22);
+SPH_BENCHMARKS_ON(colourVariationWendland, 22);
 
 
 int main(int argc, char** argv)

@@ -48,7 +48,8 @@ Description
         {
             model       colourVariation;
             sigma       0.0728;     // [N/m]
-            gridSpacing 0.5;        // optional: Delta/dx
+            gridSpacing 0.5;        // optional: Delta/dx (f is that of
+                                    // the nearest dx/m, m integer)
             threshold   0.01;       // optional: delta h
             deadZone    0;          // optional: delta0 h, below which
                                     // |grad c| costs nothing
