@@ -133,7 +133,7 @@ dictionary configuration(const std::string& name)
         }
         return dict;
     }
-    if (name.compare(0, 15, "colourVariation") == 0)
+    if (name == "colourVariation" || name == "colourVariationWendland")
     {
         // The staticDrop case as the validation README runs colourVariation:
         // no shifting, no density re-initialisation
@@ -303,7 +303,7 @@ SPH_BENCHMARKS(tutorialNoSurfaceForce);
 SPH_BENCHMARKS(staticDrop);
 SPH_BENCHMARKS(staticDropPairwise);
 
-// The grid surface force costs several times a pair loop: the small cube and
+// The grid surface force costs many times a pair loop: the small cube and
 // the two drops only
 SPH_BENCHMARKS_ON(colourVariation, 22);
 SPH_BENCHMARKS_ON(colourVariationWendland, 22);
