@@ -100,6 +100,17 @@ dictionary tutorialDict(const std::string& relPath)
 }
 
 
+//- dict with its surface tension replaced by the given model at the
+//  case's own sigma (the model's other entries at their defaults)
+void setSurfaceTension(dictionary& dict, const word& model)
+{
+    dictionary st;
+    st.add("model", model);
+    st.add("sigma", dict.subDict("surfaceTension").get<scalar>("sigma"));
+    dict.set("surfaceTension", st);
+}
+
+
 //- The configuration of the given name
 dictionary configuration(const std::string& name)
 {
@@ -125,10 +136,7 @@ dictionary configuration(const std::string& name)
         dictionary dict(tutorialDict("validation/staticDrop"));
         if (name == "staticDropPairwise")
         {
-            dictionary pairwise;
-            pairwise.add("model", word("pairwiseForce"));
-            pairwise.add("sigma", 0.0728);
-            dict.set("surfaceTension", pairwise);
+            setSurfaceTension(dict, "pairwiseForce");
             dict.subDict("equationOfState").set("c0", 200.0);
         }
         return dict;
@@ -138,10 +146,7 @@ dictionary configuration(const std::string& name)
         // The staticDrop case as the validation README runs colourVariation:
         // no shifting, no density re-initialisation
         dictionary dict(tutorialDict("validation/staticDrop"));
-        dictionary cv;
-        cv.add("model", word("colourVariation"));
-        cv.add("sigma", 0.0728);
-        dict.set("surfaceTension", cv);
+        setSurfaceTension(dict, "colourVariation");
         dict.remove("particleShifting");
         dictionary none;
         none.add("model", word("none"));
