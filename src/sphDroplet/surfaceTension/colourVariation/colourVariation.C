@@ -45,8 +45,7 @@ Foam::surfaceTensions::colourVariation::colourVariation
     factor_(0),
     delta_(0),
     delta0_(0),
-    gridD_(0),
-    tableScale_(0)
+    gridD_(0)
 {
     sphTools::checkKeywords
     (
@@ -81,39 +80,6 @@ Foam::surfaceTensions::colourVariation::colourVariation
 
 
 
-template<class Op>
-void Foam::surfaceTensions::colourVariation::forNodes
-(
-    const state& s,
-    const vector& x,
-    const scalar rS,
-    const Op& op
-) const
-{
-    const scalar D = gridD_;
-    const vector d = (x - s.origin)/D;
-    const scalar rD = rS/D;
-    const label i0 = max(label(0), label(std::ceil(d.x() - rD)));
-    const label i1 = min(s.nx - 1, label(std::floor(d.x() + rD)));
-    const label j0 = max(label(0), label(std::ceil(d.y() - rD)));
-    const label j1 = min(s.ny - 1, label(std::floor(d.y() + rD)));
-    const label k0 = max(label(0), label(std::ceil(d.z() - rD)));
-    const label k1 = min(s.nz - 1, label(std::floor(d.z() + rD)));
-    const scalar rS2 = sqr(rS);
-    for (label i = i0; i <= i1; ++i)
-    {
-        for (label j = j0; j <= j1; ++j)
-        {
-            for (label k = k0; k <= k1; ++k)
-            {
-                const vector r(s.origin + D*vector(i, j, k) - x);
-                if (magSqr(r) < rS2) op(s.index(i, j, k), r);
-            }
-        }
-    }
-}
-
-
 Foam::surfaceTensions::colourVariation::state
 Foam::surfaceTensions::colourVariation::evaluate
 (
@@ -137,10 +103,12 @@ Foam::surfaceTensions::colourVariation::evaluate
         std::floor(lo.z()/D) - 1
     );
     s.origin = xBar + D*(n0 + 0.5*vector::one);
+    s.D = D;
     s.nx = label(std::ceil(hi.x()/D) - n0.x()) + 2;
     s.ny = label(std::ceil(hi.y()/D) - n0.y()) + 2;
     s.nz = label(std::ceil(hi.z()/D) - n0.z()) + 2;
-    const scalar nNodes = scalar(s.nx)*s.ny*s.nz;
+    s.nzPad = s.nz + packWidth;
+    const scalar nNodes = scalar(s.nx)*s.ny*s.nzPad;
     if (nNodes > 2e8)
     {
         FatalErrorInFunction
@@ -173,58 +141,49 @@ Foam::surfaceTensions::colourVariation::evaluate
         }
     }
     const bool levels = levelB_ > 0;
-    vectorField g(label(nNodes), Zero);
-    scalarField c(levels ? label(nNodes) : 0, Zero);
+    const label N = label(nNodes);
+    scalarField gx(N, Zero), gy(N, Zero), gz(N, Zero);
+    scalarField c(levels ? N : 0, Zero);
     for (label parity = 0; parity < 2; ++parity)
     {
         #pragma omp parallel for schedule(dynamic)
         for (label b = parity; b < nSlabs; b += 2)
         {
-            for (label o = slabStart[b]; o < slabStart[b + 1]; ++o)
-            {
-                const label j = order[o];
-                const scalar Vj = s.V[j];
-                forNodes
-                (
-                    s, cloud.x[j], rS,
-                    [&](const label n, const vector& r)
-                    {
-                        scalar W, F, dF;
-                        if (levels)
-                        {
-                            tableWFG(magSqr(r), W, F, dF);
-                            c[n] += Vj*W;
-                        }
-                        else
-                        {
-                            tableFG(magSqr(r), F, dF);
-                        }
-                        g[n] += (Vj*F)*r;
-                    }
-                );
-            }
+            scatterColour
+            (
+                s, shape_, rS, cloud.x, s.V, order.cdata() + slabStart[b],
+                slabStart[b + 1] - slabStart[b], gx.data(), gy.data(),
+                gz.data(), levels ? c.data() : nullptr
+            );
         }
     }
-    s.psi.setSize(g.size());
-    s.q.setSize(g.size());
+    s.psi.setSize(N);
+    s.qx.setSize(N);
+    s.qy.setSize(N);
+    s.qz.setSize(N);
     s.s2.setSize(c.size());
     #pragma omp parallel for schedule(static)
-    for (label n = 0; n < g.size(); ++n)
+    for (label n = 0; n < N; ++n)
     {
+        const vector g(gx[n], gy[n], gz[n]);
+        vector u;
         if (levels)
         {
             scalar S1, S2;
             window(c[n], S1, S2);
-            const vector u(qOf(S1*g[n]));
-            s.psi[n] = psiOf(S1*mag(g[n]));
-            s.q[n] = S1*u;
-            s.s2[n] = S2*(u & g[n]);
+            u = qOf(S1*g);
+            s.psi[n] = psiOf(S1*mag(g));
+            s.s2[n] = S2*(u & g);
+            u *= S1;
         }
         else
         {
-            s.psi[n] = psiOf(mag(g[n]));
-            s.q[n] = qOf(g[n]);
+            s.psi[n] = psiOf(mag(g));
+            u = qOf(g);
         }
+        s.qx[n] = u.x();
+        s.qy[n] = u.y();
+        s.qz[n] = u.z();
     }
     return s;
 }
@@ -251,29 +210,12 @@ void Foam::surfaceTensions::colourVariation::gradients
     #pragma omp parallel for schedule(static)
     for (label j = 0; j < N; ++j)
     {
-        vector hq(Zero);
-        scalar gq = 0;
-        forNodes
+        vector hq;
+        scalar gq;
+        gatherColour
         (
-            s, cloud.x[j], rS,
-            [&](const label n, const vector& r)
-            {
-                scalar W, F, dF;
-                if (levels)
-                {
-                    tableWFG(magSqr(r), W, F, dF);
-                    hq += (s.s2[n]*F)*r;
-                    gq += s.s2[n]*W;
-                }
-                else
-                {
-                    tableFG(magSqr(r), F, dF);
-                }
-                const vector& q = s.q[n];
-                const scalar rq = r & q;
-                hq += F*q + (2*dF*rq)*r;
-                gq += F*rq;
-            }
+            s, shape_, rS, cloud.x[j], s.qx.cdata(), s.qy.cdata(),
+            s.qz.cdata(), levels ? s.s2.cdata() : nullptr, hq, gq
         );
         Dx[j] = -sf*s.V[j]*hq;
         P[j] = -sf*gq;

@@ -70,6 +70,7 @@ SourceFiles
 
 #include "surfaceTension.H"
 #include "areaEnergy.H"
+#include "colourGridRows.H"
 
 namespace Foam
 {
@@ -140,52 +141,18 @@ class colourVariation
     mutable scalar delta0_;
     mutable scalar gridD_;
 
-    //- F = W'/r of the colour's kernel at r^2 = k/tableScale, and W, the
-    //  integral of the linear F, so that grad W = F r exactly
-    mutable scalarList tableF_;
-    mutable scalarList tableW_;
-    mutable scalar tableScale_;
-
-    //- F and dF/d(r^2) from the table (r^2 < rSupport^2)
-    inline void tableFG(const scalar r2, scalar& F, scalar& dF) const
-    {
-        const scalar s = r2*tableScale_;
-        const label k = label(s);
-        dF = (tableF_[k + 1] - tableF_[k])*tableScale_;
-        F = tableF_[k] + (s - k)*(tableF_[k + 1] - tableF_[k]);
-    }
-
-    //- W as well
-    inline void tableWFG
-    (
-        const scalar r2,
-        scalar& W,
-        scalar& F,
-        scalar& dF
-    ) const
-    {
-        const scalar s = r2*tableScale_;
-        const label k = label(s);
-        const scalar t = s - k, d = tableF_[k + 1] - tableF_[k];
-        dF = d*tableScale_;
-        F = tableF_[k] + t*d;
-        W = tableW_[k] + 0.5*t*(tableF_[k] + 0.5*t*d)/tableScale_;
-    }
-
+    //- The colour kernel's closed forms (set by the calibration)
+    mutable colourKernelShape shape_;
 
     //- The grid and its fields at the current positions
     struct state
+    :
+        public colourGrid
     {
         scalarField V;
-        vector origin;          // y of node (0, 0, 0)
-        label nx, ny, nz;
         scalarField psi;
-        vectorField q;      // S' psi'(|G|) G/|G|
+        scalarField qx, qy, qz; // S' psi'(|G|) G/|G|
         scalarField s2;     // S'' psi'(|G|) G/|G| . grad c (levels only)
-        label index(label i, label j, label k) const
-        {
-            return (i*ny + j)*nz + k;
-        }
     };
 
     virtual void calibrate(const scalar dx, const sphKernel& kernel) const;
@@ -208,16 +175,6 @@ class colourVariation
         scalarField& P
     ) const;
 
-    //- Call op(node index, y - x) for the nodes within the support of x
-    template<class Op>
-    void forNodes
-    (
-        const state& s,
-        const vector& x,
-        const scalar rS,
-        const Op& op
-    ) const;
-
 
 public:
 
@@ -227,7 +184,7 @@ public:
 
     //- Delta^3 sum psi(|G|)/dx^2 for the half-space cubic lattice of
     //  spacing dx with V = dx^3, per unit plane area, less the ripple
-    //  inside (the area before f), with the kernel's table and psi
+    //  inside (the area before f), with the kernel's closed form and psi
     scalar latticeArea
     (
         const scalar rS,

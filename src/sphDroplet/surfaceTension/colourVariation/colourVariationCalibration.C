@@ -32,7 +32,7 @@ Foam::scalar Foam::surfaceTensions::colourVariation::latticeArea
                     if (magSqr(r) < sqr(rS))
                     {
                         scalar W, F, dF;
-                        tableWFG(magSqr(r), W, F, dF);
+                        shape_.WFdF(magSqr(r), W, F, dF);
                         g += (pow3(dx)*F)*r;
                         cn += pow3(dx)*W;
                     }
@@ -82,24 +82,7 @@ void Foam::surfaceTensions::colourVariation::calibrate
     delta0_ = deadZone_/kernel.h();
     gridD_ = gridSpacing_*dx;
 
-    // F = W'/r as a function of r^2, linear between the entries: E and
-    // its gradient are then both those of the tabulated kernel
-    const label nTable = 4096;
-    const scalar r2S = sqr(kernel.rSupport());
-    tableScale_ = nTable/r2S;
-    tableF_.setSize(nTable + 2);
-    forAll(tableF_, k)
-    {
-        const scalar r = max(std::sqrt(k/tableScale_), 1e-6*kernel.h());
-        tableF_[k] = k < nTable ? kernel.dWdr(r)/r : 0;
-    }
-    // W = 0 at the support, and dW/d(r^2) = F/2 integrated inwards
-    tableW_.setSize(nTable + 2, Zero);
-    for (label k = nTable - 1; k >= 0; --k)
-    {
-        tableW_[k] =
-            tableW_[k + 1] - 0.25*(tableF_[k] + tableF_[k + 1])/tableScale_;
-    }
+    shape_ = colourKernelShape(kernel);
     factor_ = 1/latticeArea(kernel.rSupport(), dx, gridD_);
     Info<< "colourVariation: area factor f = " << factor_ << " from the cubic"
         << " lattice of dx = " << dx << " m, grid spacing "

@@ -1,0 +1,88 @@
+/*---------------------------------------------------------------------------*\
+    sphDropletFoam: SPH collisions of liquid drops
+
+Description
+    colourVariation's two passes over its background grid, a row of nodes
+    (along z) at a time and eight nodes of a row in one pack:
+    - scatterColour adds V_j grad W(y - x_j) (and V_j W with levels) of
+      the given particles to the nodes within their support;
+    - gatherColour sums, for one particle, the Hessian and gradient terms
+      of the nodes within its support against the nodes' q (and s2).
+    Each row is padded by a pack, so the lanes past a row's last node
+    stay in that row. The lanes are IEEE operations and the lanes' sums
+    are added in a fixed order, so the AVX-512 and the portable build give
+    the same result bit for bit.
+
+SourceFiles
+    colourGridRows.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef surfaceTensions_colourGridRows_H
+#define surfaceTensions_colourGridRows_H
+
+#include "colourKernelShape.H"
+#include "vectorField.H"
+
+namespace Foam
+{
+namespace surfaceTensions
+{
+
+//- The nodes y = origin + D (i, j, k), stored as rows of nzPad along z
+struct colourGrid
+{
+    vector origin;
+    scalar D;
+    label nx, ny, nz, nzPad;
+
+    label index(const label i, const label j, const label k) const
+    {
+        return (i*ny + j)*nzPad + k;
+    }
+
+    label size() const
+    {
+        return nx*ny*nzPad;
+    }
+};
+
+
+//- Add the colour gradient (and the colour, where c is not null) of the
+//  particles order[0 .. n-1] to the nodes
+void scatterColour
+(
+    const colourGrid& s,
+    const colourKernelShape& shape,
+    const scalar rS,
+    const vectorField& x,
+    const scalarField& V,
+    const label* order,
+    const label n,
+    scalar* gx,
+    scalar* gy,
+    scalar* gz,
+    scalar* c
+);
+
+//- hq = sum_k (F q_k + 2 dF (r.q_k) r (+ s2_k F r)) and
+//  gq = sum_k (F r.q_k (+ s2_k W)) over the nodes k within the support of
+//  x, r = y_k - x (s2 null without levels)
+void gatherColour
+(
+    const colourGrid& s,
+    const colourKernelShape& shape,
+    const scalar rS,
+    const vector& x,
+    const scalar* qx,
+    const scalar* qy,
+    const scalar* qz,
+    const scalar* s2,
+    vector& hq,
+    scalar& gq
+);
+
+} // End namespace surfaceTensions
+} // End namespace Foam
+
+#endif

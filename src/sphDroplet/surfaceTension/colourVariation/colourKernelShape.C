@@ -1,0 +1,52 @@
+#include "colourKernelShape.H"
+#include "mathematicalConstants.H"
+#include "error.H"
+
+Foam::surfaceTensions::colourKernelShape::colourKernelShape
+(
+    const sphKernel& k
+)
+:
+    wendland_(k.type() == "wendlandC2"),
+    invH_(1/k.h()),
+    sigma_(0),
+    h2_(sqr(k.h())),
+    h4_(sqr(sqr(k.h())))
+{
+    const scalar pi = constant::mathematical::pi;
+    if (wendland_)
+    {
+        sigma_ = 21/(16*pi*pow3(k.h()));
+    }
+    else if (k.type() == "cubicBSpline")
+    {
+        sigma_ = 1/(pi*pow3(k.h()));
+    }
+    else
+    {
+        FatalErrorInFunction
+            << "colourVariation: no closed form for the colour kernel "
+            << k.type() << "; valid kernels: (wendlandC2 cubicBSpline)"
+            << exit(FatalError);
+    }
+
+    // The closed forms against the kernel's own, on both sides of q = 1
+    for (const scalar q : {0.0, 0.3, 0.7, 1.2, 1.7})
+    {
+        const scalar r = q*k.h();
+        scalar W, F, dF;
+        WFdF(sqr(r), W, F, dF);
+        const scalar F0 = q > 0 ? k.dWdr(r)/r : F;
+        if
+        (
+            mag(W - k.W(r)) > 1e-12*k.W(0)
+         || mag(F - F0) > 1e-12*mag(k.dWdr(k.h())/k.h())
+        )
+        {
+            FatalErrorInFunction
+                << "colourVariation: the closed form of " << k.type()
+                << " differs from the kernel at q = " << q
+                << exit(FatalError);
+        }
+    }
+}
