@@ -62,6 +62,10 @@ Description
 
 SourceFiles
     colourVariation.C
+    colourVariationCalibration.C
+
+See also
+    colourGridRows.H (the grid's two passes), colourKernelShape.H
 
 \*---------------------------------------------------------------------------*/
 
