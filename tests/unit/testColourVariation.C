@@ -211,3 +211,49 @@ TEST(colourVariation, badEntriesAreRefusedWithTheirNames)
     }
 }
 
+
+
+// The colour kernel's closed forms: W and F = W'/r those of the kernel, and
+// dF the derivative of F in r^2, across the support and past its edge
+class colourKernelShapes
+:
+    public ::testing::TestWithParam<word>
+{};
+
+TEST_P(colourKernelShapes, closedFormsAreTheKernelAndItsDerivatives)
+{
+    const scalar h = 1.3e-6;
+    autoPtr<sphKernel> k(sphKernel::New(GetParam(), h, dictionary()));
+    const surfaceTensions::colourKernelShape shape(k());
+    const scalar Fscale = mag(k->dWdr(h)/h);
+    for (scalar q = 0.05; q < 2.2; q += 0.05)
+    {
+        const scalar r = q*h;
+        scalar W, F, dF;
+        shape.WFdF(sqr(r), W, F, dF);
+        EXPECT_NEAR(W, k->W(r), 1e-12*k->W(0)) << "q = " << q;
+        EXPECT_NEAR(F, k->dWdr(r)/r, 1e-12*Fscale) << "q = " << q;
+        const scalar e = 1e-4*sqr(r);
+        scalar Wp, Fp, dFp, Wm, Fm, dFm;
+        shape.WFdF(sqr(r) + e, Wp, Fp, dFp);
+        shape.WFdF(sqr(r) - e, Wm, Fm, dFm);
+        if (mag(q - 1) > 0.01 && q < 1.99)
+        {
+            EXPECT_NEAR(dF, (Fp - Fm)/(2*e), 1e-6*(mag(dF) + Fscale/sqr(h)))
+                << "q = " << q;
+        }
+        if (q > 2)
+        {
+            EXPECT_EQ(W, 0);
+            EXPECT_EQ(F, 0);
+            EXPECT_EQ(dF, 0);
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P
+(
+    colourVariation,
+    colourKernelShapes,
+    ::testing::Values(word("cubicBSpline"), word("wendlandC2"))
+);
