@@ -22,26 +22,27 @@ SPH_INLINE void addToPack(scalar* p, const scalarPack a)
 }
 
 
-//- op(base, k0, k1, rx, ry, z0) for the rows (i, j) that the support of x
-//  crosses: its nodes base + k, k0 <= k <= k1, lie at (rx, ry, z0 + k D)
-//  from x
+//- op(nk, rx, ry, rz, W, F, dF) for the nodes nk .. nk + 7 of a row
+//  along z that the support of x crosses, at (rx, ry, rz) from x, with W,
+//  F and dF zero in the lanes past the row's part in the support (a node
+//  on the support's edge has W = F = 0, so rounding the ends is harmless)
 template<class Op>
-SPH_INLINE void forRows
+SPH_INLINE void forRowPacks
 (
     const colourGrid& s,
     const vector& x,
-    const scalar rS,
     const Op& op
 )
 {
     const scalar D = s.D;
     const vector d = (x - s.origin)/D;
-    const scalar rD = rS/D, rS2 = sqr(rS);
+    const scalar rD = s.rS/D, rS2 = sqr(s.rS);
     const label i0 = max(label(0), label(std::ceil(d.x() - rD)));
     const label i1 = min(s.nx - 1, label(std::floor(d.x() + rD)));
     const label j0 = max(label(0), label(std::ceil(d.y() - rD)));
     const label j1 = min(s.ny - 1, label(std::floor(d.y() + rD)));
     const scalar z0 = s.origin.z() - x.z();
+    const scalarPack lane = {0, 1, 2, 3, 4, 5, 6, 7};
     for (label i = i0; i <= i1; ++i)
     {
         const scalar rx = s.origin.x() + D*i - x.x();
@@ -53,12 +54,24 @@ SPH_INLINE void forRows
             {
                 continue;
             }
-            // The chord of the support along z; a node on its ends has
-            // W = F = 0, so rounding either way is harmless
             const scalar w = std::sqrt(rS2 - a)/D;
             const label k0 = max(label(0), label(std::ceil(d.z() - w)));
             const label k1 = min(s.nz - 1, label(std::floor(d.z() + w)));
-            op(s.index(i, j, 0), k0, k1, rx, ry, z0);
+            const label base = s.index(i, j, 0);
+            for (label k = k0; k <= k1; k += packWidth)
+            {
+                const maskPack valid = firstLanes(k1 - k + 1);
+                const scalarPack rz = z0 + D*(lane + scalar(k));
+                scalarPack W, F, dF;
+                s.shape.WFdF(a + rz*rz, W, F, dF);
+                op
+                (
+                    base + k, rx, ry, rz,
+                    select(valid, W, scalarPack{}),
+                    select(valid, F, scalarPack{}),
+                    select(valid, dF, scalarPack{})
+                );
+            }
         }
     }
 }
@@ -68,48 +81,34 @@ template<bool Levels>
 SPH_INLINE void scatterRows
 (
     const colourGrid& s,
-    const colourKernelShape& shape,
-    const scalar rS,
     const vectorField& x,
     const scalarField& V,
     const label* order,
     const label n,
-    scalar* gx,
-    scalar* gy,
-    scalar* gz,
-    scalar* c
+    const colourGradient& g
 )
 {
-    const scalarPack lane = {0, 1, 2, 3, 4, 5, 6, 7};
     for (label o = 0; o < n; ++o)
     {
         const label j = order[o];
         const scalar Vj = V[j];
-        forRows
+        forRowPacks
         (
-            s, x[j], rS,
+            s, x[j],
             [&]
             (
-                const label base, const label k0, const label k1,
-                const scalar rx, const scalar ry, const scalar z0
+                const label nk, const scalar rx, const scalar ry,
+                const scalarPack rz, const scalarPack W, const scalarPack F,
+                const scalarPack
             ) __attribute__((always_inline))
             {
-                const scalar a = rx*rx + ry*ry;
-                for (label k = k0; k <= k1; k += packWidth)
+                const scalarPack VF = Vj*F;
+                addToPack(g.gx + nk, VF*rx);
+                addToPack(g.gy + nk, VF*ry);
+                addToPack(g.gz + nk, VF*rz);
+                if (Levels)
                 {
-                    const maskPack valid = firstLanes(k1 - k + 1);
-                    const scalarPack rz = z0 + s.D*(lane + scalar(k));
-                    scalarPack W, F, dF;
-                    shape.WFdF(a + rz*rz, W, F, dF);
-                    const scalarPack VF = select(valid, Vj*F, scalarPack{});
-                    const label nk = base + k;
-                    addToPack(gx + nk, VF*rx);
-                    addToPack(gy + nk, VF*ry);
-                    addToPack(gz + nk, VF*rz);
-                    if (Levels)
-                    {
-                        addToPack(c + nk, select(valid, Vj*W, scalarPack{}));
-                    }
+                    addToPack(g.c + nk, Vj*W);
                 }
             }
         );
@@ -121,56 +120,41 @@ template<bool Levels>
 SPH_INLINE void gatherRows
 (
     const colourGrid& s,
-    const colourKernelShape& shape,
-    const scalar rS,
     const vector& x,
-    const scalar* qx,
-    const scalar* qy,
-    const scalar* qz,
-    const scalar* s2,
+    const colourWeights& q,
     vector& hq,
     scalar& gq
 )
 {
-    const scalarPack lane = {0, 1, 2, 3, 4, 5, 6, 7};
     scalarPack hx = {}, hy = {}, hz = {}, g = {};
-    forRows
+    forRowPacks
     (
-        s, x, rS,
+        s, x,
         [&]
         (
-            const label base, const label k0, const label k1,
-            const scalar rx, const scalar ry, const scalar z0
+            const label nk, const scalar rx, const scalar ry,
+            const scalarPack rz, const scalarPack W, const scalarPack F,
+            const scalarPack dF
         ) __attribute__((always_inline))
         {
-            const scalar a = rx*rx + ry*ry;
-            for (label k = k0; k <= k1; k += packWidth)
+            if (Levels)
             {
-                const maskPack valid = firstLanes(k1 - k + 1);
-                const scalarPack rz = z0 + s.D*(lane + scalar(k));
-                scalarPack W, F, dF;
-                shape.WFdF(a + rz*rz, W, F, dF);
-                F = select(valid, F, scalarPack{});
-                dF = select(valid, dF, scalarPack{});
-                const label nk = base + k;
-                if (Levels)
-                {
-                    const scalarPack s2F = loadPack(s2 + nk)*F;
-                    hx += s2F*rx;
-                    hy += s2F*ry;
-                    hz += s2F*rz;
-                    g += loadPack(s2 + nk)*select(valid, W, scalarPack{});
-                }
-                const scalarPack ux = loadPack(qx + nk);
-                const scalarPack uy = loadPack(qy + nk);
-                const scalarPack uz = loadPack(qz + nk);
-                const scalarPack rq = rx*ux + ry*uy + rz*uz;
-                const scalarPack c2 = 2*dF*rq;
-                hx += F*ux + c2*rx;
-                hy += F*uy + c2*ry;
-                hz += F*uz + c2*rz;
-                g += F*rq;
+                const scalarPack s2 = loadPack(q.s2 + nk);
+                const scalarPack s2F = s2*F;
+                hx += s2F*rx;
+                hy += s2F*ry;
+                hz += s2F*rz;
+                g += s2*W;
             }
+            const scalarPack ux = loadPack(q.qx + nk);
+            const scalarPack uy = loadPack(q.qy + nk);
+            const scalarPack uz = loadPack(q.qz + nk);
+            const scalarPack rq = rx*ux + ry*uy + rz*uz;
+            const scalarPack c2 = 2*dF*rq;
+            hx += F*ux + c2*rx;
+            hy += F*uy + c2*ry;
+            hz += F*uz + c2*rz;
+            g += F*rq;
         }
     );
     hq = vector(sumLanes(hx), sumLanes(hy), sumLanes(hz));
@@ -180,73 +164,44 @@ SPH_INLINE void gatherRows
 
 // The same loops compiled for AVX-512, where the neighbour search runs
 // on it (a pack is then one register), and for the baseline
-
+template<bool Levels>
 SPH_TARGET_AVX512 void scatterAvx512
 (
-    const colourGrid& s, const colourKernelShape& shape, const scalar rS,
-    const vectorField& x, const scalarField& V, const label* order,
-    const label n, scalar* gx, scalar* gy, scalar* gz, scalar* c
+    const colourGrid& s, const vectorField& x, const scalarField& V,
+    const label* order, const label n, const colourGradient& g
 )
 {
-    if (c)
-    {
-        scatterRows<true>(s, shape, rS, x, V, order, n, gx, gy, gz, c);
-    }
-    else
-    {
-        scatterRows<false>(s, shape, rS, x, V, order, n, gx, gy, gz, c);
-    }
+    scatterRows<Levels>(s, x, V, order, n, g);
 }
 
+template<bool Levels>
 void scatterPortable
 (
-    const colourGrid& s, const colourKernelShape& shape, const scalar rS,
-    const vectorField& x, const scalarField& V, const label* order,
-    const label n, scalar* gx, scalar* gy, scalar* gz, scalar* c
+    const colourGrid& s, const vectorField& x, const scalarField& V,
+    const label* order, const label n, const colourGradient& g
 )
 {
-    if (c)
-    {
-        scatterRows<true>(s, shape, rS, x, V, order, n, gx, gy, gz, c);
-    }
-    else
-    {
-        scatterRows<false>(s, shape, rS, x, V, order, n, gx, gy, gz, c);
-    }
+    scatterRows<Levels>(s, x, V, order, n, g);
 }
 
+template<bool Levels>
 SPH_TARGET_AVX512 void gatherAvx512
 (
-    const colourGrid& s, const colourKernelShape& shape, const scalar rS,
-    const vector& x, const scalar* qx, const scalar* qy, const scalar* qz,
-    const scalar* s2, vector& hq, scalar& gq
+    const colourGrid& s, const vector& x, const colourWeights& q,
+    vector& hq, scalar& gq
 )
 {
-    if (s2)
-    {
-        gatherRows<true>(s, shape, rS, x, qx, qy, qz, s2, hq, gq);
-    }
-    else
-    {
-        gatherRows<false>(s, shape, rS, x, qx, qy, qz, s2, hq, gq);
-    }
+    gatherRows<Levels>(s, x, q, hq, gq);
 }
 
+template<bool Levels>
 void gatherPortable
 (
-    const colourGrid& s, const colourKernelShape& shape, const scalar rS,
-    const vector& x, const scalar* qx, const scalar* qy, const scalar* qz,
-    const scalar* s2, vector& hq, scalar& gq
+    const colourGrid& s, const vector& x, const colourWeights& q,
+    vector& hq, scalar& gq
 )
 {
-    if (s2)
-    {
-        gatherRows<true>(s, shape, rS, x, qx, qy, qz, s2, hq, gq);
-    }
-    else
-    {
-        gatherRows<false>(s, shape, rS, x, qx, qy, qz, s2, hq, gq);
-    }
+    gatherRows<Levels>(s, x, q, hq, gq);
 }
 
 } // End anonymous namespace
@@ -257,41 +212,33 @@ void gatherPortable
 void Foam::surfaceTensions::scatterColour
 (
     const colourGrid& s,
-    const colourKernelShape& shape,
-    const scalar rS,
     const vectorField& x,
     const scalarField& V,
     const label* order,
     const label n,
-    scalar* gx,
-    scalar* gy,
-    scalar* gz,
-    scalar* c
+    const colourGradient& g
 )
 {
-    (packsInOneRegister ? scatterAvx512 : scatterPortable)
     (
-        s, shape, rS, x, V, order, n, gx, gy, gz, c
-    );
+        packsInOneRegister
+      ? (g.c ? scatterAvx512<true> : scatterAvx512<false>)
+      : (g.c ? scatterPortable<true> : scatterPortable<false>)
+    )(s, x, V, order, n, g);
 }
 
 
 void Foam::surfaceTensions::gatherColour
 (
     const colourGrid& s,
-    const colourKernelShape& shape,
-    const scalar rS,
     const vector& x,
-    const scalar* qx,
-    const scalar* qy,
-    const scalar* qz,
-    const scalar* s2,
+    const colourWeights& q,
     vector& hq,
     scalar& gq
 )
 {
-    (packsInOneRegister ? gatherAvx512 : gatherPortable)
     (
-        s, shape, rS, x, qx, qy, qz, s2, hq, gq
-    );
+        packsInOneRegister
+      ? (q.s2 ? gatherAvx512<true> : gatherAvx512<false>)
+      : (q.s2 ? gatherPortable<true> : gatherPortable<false>)
+    )(s, x, q, hq, gq);
 }

@@ -29,12 +29,15 @@ namespace Foam
 namespace surfaceTensions
 {
 
-//- The nodes y = origin + D (i, j, k), stored as rows of nzPad along z
+//- The nodes y = origin + D (i, j, k), stored as rows of nzPad along z,
+//  and the colour kernel of support rS that the passes sum with
 struct colourGrid
 {
     vector origin;
     scalar D;
     label nx, ny, nz, nzPad;
+    colourKernelShape shape;
+    scalar rS;
 
     label index(const label i, const label j, const label k) const
     {
@@ -48,36 +51,48 @@ struct colourGrid
 };
 
 
-//- Add the colour gradient (and the colour, where c is not null) of the
-//  particles order[0 .. n-1] to the nodes
+//- The node fields of the scatter: the colour gradient by component, and
+//  the colour (null without levels)
+struct colourGradient
+{
+    scalar* gx;
+    scalar* gy;
+    scalar* gz;
+    scalar* c;
+};
+
+
+//- The node fields of the gather: q by component, and s2 (null without
+//  levels)
+struct colourWeights
+{
+    const scalar* qx;
+    const scalar* qy;
+    const scalar* qz;
+    const scalar* s2;
+};
+
+
+//- Add the colour gradient (and the colour) of the particles
+//  order[0 .. n-1] to the nodes
 void scatterColour
 (
     const colourGrid& s,
-    const colourKernelShape& shape,
-    const scalar rS,
     const vectorField& x,
     const scalarField& V,
     const label* order,
     const label n,
-    scalar* gx,
-    scalar* gy,
-    scalar* gz,
-    scalar* c
+    const colourGradient& g
 );
 
 //- hq = sum_k (F q_k + 2 dF (r.q_k) r (+ s2_k F r)) and
 //  gq = sum_k (F r.q_k (+ s2_k W)) over the nodes k within the support of
-//  x, r = y_k - x (s2 null without levels)
+//  x, r = y_k - x
 void gatherColour
 (
     const colourGrid& s,
-    const colourKernelShape& shape,
-    const scalar rS,
     const vector& x,
-    const scalar* qx,
-    const scalar* qy,
-    const scalar* qz,
-    const scalar* s2,
+    const colourWeights& q,
     vector& hq,
     scalar& gq
 );

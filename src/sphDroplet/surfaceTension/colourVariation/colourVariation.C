@@ -108,6 +108,8 @@ Foam::surfaceTensions::colourVariation::evaluate
     s.ny = label(std::ceil(hi.y()/D) - n0.y()) + 2;
     s.nz = label(std::ceil(hi.z()/D) - n0.z()) + 2;
     s.nzPad = s.nz + packWidth;
+    s.shape = shape_;
+    s.rS = rS;
     const scalar nNodes = scalar(s.nx)*s.ny*s.nzPad;
     if (nNodes > 2e8)
     {
@@ -144,6 +146,10 @@ Foam::surfaceTensions::colourVariation::evaluate
     const label N = label(nNodes);
     scalarField gx(N, Zero), gy(N, Zero), gz(N, Zero);
     scalarField c(levels ? N : 0, Zero);
+    const colourGradient G
+    {
+        gx.data(), gy.data(), gz.data(), levels ? c.data() : nullptr
+    };
     for (label parity = 0; parity < 2; ++parity)
     {
         #pragma omp parallel for schedule(dynamic)
@@ -151,9 +157,8 @@ Foam::surfaceTensions::colourVariation::evaluate
         {
             scatterColour
             (
-                s, shape_, rS, cloud.x, s.V, order.cdata() + slabStart[b],
-                slabStart[b + 1] - slabStart[b], gx.data(), gy.data(),
-                gz.data(), levels ? c.data() : nullptr
+                s, cloud.x, s.V, order.cdata() + slabStart[b],
+                slabStart[b + 1] - slabStart[b], G
             );
         }
     }
@@ -201,22 +206,20 @@ void Foam::surfaceTensions::colourVariation::gradients
     prepare(cloud, rho, kernel);
     const state s(evaluate(cloud, rho, kernel));
     const scalar sf = sigma_*factor_*pow3(gridD_);
-    const sphKernel& cK = colourKernel(kernel);
-    const scalar rS = cK.rSupport();
     const label N = cloud.size();
     Dx.setSize(N);
     P.setSize(N);
-    const bool levels = s.s2.size();
+    const colourWeights q
+    {
+        s.qx.cdata(), s.qy.cdata(), s.qz.cdata(),
+        s.s2.size() ? s.s2.cdata() : nullptr
+    };
     #pragma omp parallel for schedule(static)
     for (label j = 0; j < N; ++j)
     {
         vector hq;
         scalar gq;
-        gatherColour
-        (
-            s, shape_, rS, cloud.x[j], s.qx.cdata(), s.qy.cdata(),
-            s.qz.cdata(), levels ? s.s2.cdata() : nullptr, hq, gq
-        );
+        gatherColour(s, cloud.x[j], q, hq, gq);
         Dx[j] = -sf*s.V[j]*hq;
         P[j] = -sf*gq;
     }
