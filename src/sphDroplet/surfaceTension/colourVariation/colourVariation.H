@@ -49,7 +49,9 @@ Description
             model       colourVariation;
             sigma       0.0728;     // [N/m]
             gridSpacing 0.5;        // optional: Delta/dx (f is that of
-                                    // the nearest dx/m, m integer)
+                                    // the nearest dx/m, m integer); a
+                                    // finer grid has less quadrature
+                                    // damping (validation README)
             threshold   0.01;       // optional: delta h
             deadZone    0;          // optional: delta0 h, below which
                                     // |grad c| costs nothing
