@@ -23,7 +23,7 @@ SPH_INLINE void addToPack(scalar* p, const scalarPack a)
 
 
 //- op(nk, rx, ry, rz, W, F, dF) for the nodes nk .. nk + 7 of a row
-//  along z that the support of x crosses, at (rx, ry, rz) from x, with W,
+//  along z, of the rows of x from ia to ib, that the support of x crosses, at (rx, ry, rz) from x, with W,
 //  F and dF zero in the lanes past the row's part in the support (a node
 //  on the support's edge has W = F = 0, so rounding the ends is harmless)
 template<class Op>
@@ -31,14 +31,16 @@ SPH_INLINE void forRowPacks
 (
     const colourGrid& s,
     const vector& x,
+    const label ia,
+    const label ib,
     const Op& op
 )
 {
     const scalar D = s.D;
     const vector d = (x - s.origin)/D;
     const scalar rD = s.rS/D, rS2 = sqr(s.rS);
-    const label i0 = max(label(0), label(std::ceil(d.x() - rD)));
-    const label i1 = min(s.nx - 1, label(std::floor(d.x() + rD)));
+    const label i0 = max(ia, label(std::ceil(d.x() - rD)));
+    const label i1 = min(ib, label(std::floor(d.x() + rD)));
     const label j0 = max(label(0), label(std::ceil(d.y() - rD)));
     const label j1 = min(s.ny - 1, label(std::floor(d.y() + rD)));
     const scalar z0 = s.origin.z() - x.z();
@@ -85,6 +87,8 @@ SPH_INLINE void scatterRows
     const scalarField& V,
     const label* order,
     const label n,
+    const label ia,
+    const label ib,
     const colourGradient& g
 )
 {
@@ -94,7 +98,7 @@ SPH_INLINE void scatterRows
         const scalar Vj = V[j];
         forRowPacks
         (
-            s, x[j],
+            s, x[j], ia, ib,
             [&]
             (
                 const label nk, const scalar rx, const scalar ry,
@@ -129,7 +133,7 @@ SPH_INLINE void gatherRows
     scalarPack hx = {}, hy = {}, hz = {}, g = {};
     forRowPacks
     (
-        s, x,
+        s, x, 0, s.nx - 1,
         [&]
         (
             const label nk, const scalar rx, const scalar ry,
@@ -168,20 +172,22 @@ template<bool Levels>
 SPH_TARGET_AVX512 void scatterAvx512
 (
     const colourGrid& s, const vectorField& x, const scalarField& V,
-    const label* order, const label n, const colourGradient& g
+    const label* order, const label n, const label ia, const label ib,
+    const colourGradient& g
 )
 {
-    scatterRows<Levels>(s, x, V, order, n, g);
+    scatterRows<Levels>(s, x, V, order, n, ia, ib, g);
 }
 
 template<bool Levels>
 void scatterPortable
 (
     const colourGrid& s, const vectorField& x, const scalarField& V,
-    const label* order, const label n, const colourGradient& g
+    const label* order, const label n, const label ia, const label ib,
+    const colourGradient& g
 )
 {
-    scatterRows<Levels>(s, x, V, order, n, g);
+    scatterRows<Levels>(s, x, V, order, n, ia, ib, g);
 }
 
 template<bool Levels>
@@ -216,6 +222,8 @@ void Foam::surfaceTensions::scatterColour
     const scalarField& V,
     const label* order,
     const label n,
+    const label ia,
+    const label ib,
     const colourGradient& g
 )
 {
@@ -223,7 +231,7 @@ void Foam::surfaceTensions::scatterColour
         packsInOneRegister
       ? (g.c ? scatterAvx512<true> : scatterAvx512<false>)
       : (g.c ? scatterPortable<true> : scatterPortable<false>)
-    )(s, x, V, order, n, g);
+    )(s, x, V, order, n, ia, ib, g);
 }
 
 

@@ -74,7 +74,7 @@ struct colourWeights
 
 
 //- Add the colour gradient (and the colour) of the particles
-//  order[0 .. n-1] to the nodes
+//  order[0 .. n-1] to the nodes of the rows of x from ia to ib
 void scatterColour
 (
     const colourGrid& s,
@@ -82,6 +82,8 @@ void scatterColour
     const scalarField& V,
     const label* order,
     const label n,
+    const label ia,
+    const label ib,
     const colourGradient& g
 );
 

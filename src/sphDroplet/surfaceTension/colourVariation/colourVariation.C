@@ -119,27 +119,25 @@ Foam::surfaceTensions::colourVariation::evaluate
             << " too far for it" << exit(FatalError);
     }
 
-    // Scattered by slabs along x, two supports thick: the slabs of one
-    // parity write to disjoint nodes, so they run in parallel, and each
-    // node sums its particles in an order that does not depend on threads
-    const label w = label(std::ceil(2*rS/D)) + 1;
-    const label nSlabs = s.nx/w + 1;
-    labelList slabStart(nSlabs + 1, Zero), order(cloud.size());
-    labelList slab(cloud.size());
+    // Each thread writes the rows of x of its own blocks, from the
+    // particles within a support of them, in the order of their x bins:
+    // each node sums its particles in an order that no thread count changes
+    const label nx = s.nx;
+    labelList binStart(nx + 1, Zero), order(cloud.size()), bin(cloud.size());
     forAll(cloud.x, j)
     {
-        slab[j] = min(label((cloud.x[j].x() - s.origin.x())/D)/w, nSlabs - 1);
-        ++slabStart[slab[j] + 1];
+        bin[j] = min(label((cloud.x[j].x() - s.origin.x())/D), nx - 1);
+        ++binStart[bin[j] + 1];
     }
-    for (label b = 0; b < nSlabs; ++b)
+    for (label i = 0; i < nx; ++i)
     {
-        slabStart[b + 1] += slabStart[b];
+        binStart[i + 1] += binStart[i];
     }
     {
-        labelList fill(SubList<label>(slabStart, nSlabs));
+        labelList fill(SubList<label>(binStart, nx));
         forAll(cloud.x, j)
         {
-            order[fill[slab[j]]++] = j;
+            order[fill[bin[j]]++] = j;
         }
     }
     const bool levels = levelB_ > 0;
@@ -150,17 +148,17 @@ Foam::surfaceTensions::colourVariation::evaluate
     {
         gx.data(), gy.data(), gz.data(), levels ? c.data() : nullptr
     };
-    for (label parity = 0; parity < 2; ++parity)
+    const label reach = label(std::ceil(rS/D)) + 1, rows = 4;
+    #pragma omp parallel for schedule(dynamic)
+    for (label ia = 0; ia < nx; ia += rows)
     {
-        #pragma omp parallel for schedule(dynamic)
-        for (label b = parity; b < nSlabs; b += 2)
-        {
-            scatterColour
-            (
-                s, cloud.x, s.V, order.cdata() + slabStart[b],
-                slabStart[b + 1] - slabStart[b], G
-            );
-        }
+        const label ib = min(ia + rows, nx) - 1;
+        const label o0 = binStart[max(ia - reach, label(0))];
+        const label o1 = binStart[min(ib + reach, nx - 1) + 1];
+        scatterColour
+        (
+            s, cloud.x, s.V, order.cdata() + o0, o1 - o0, ia, ib, G
+        );
     }
     s.psi.setSize(N);
     s.qx.setSize(N);
