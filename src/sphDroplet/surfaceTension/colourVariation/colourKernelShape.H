@@ -34,11 +34,11 @@ namespace surfaceTensions
 
 class colourKernelShape
 {
-    bool wendland_;
-    scalar invH_;
-    scalar sigma_;
-    scalar h2_;
-    scalar h4_;
+    bool wendland_ = false;
+    scalar invH_ = 0;
+    scalar sigma_ = 0;
+    scalar h2_ = 1;
+    scalar h4_ = 1;
 
     //- q, and q bounded away from 0 for the 1/q of dF (whose term,
     //  2 dF (r.q) r, vanishes at r = 0)
