@@ -43,11 +43,6 @@ struct colourGrid
     {
         return (i*ny + j)*nzPad + k;
     }
-
-    label size() const
-    {
-        return nx*ny*nzPad;
-    }
 };
 
 

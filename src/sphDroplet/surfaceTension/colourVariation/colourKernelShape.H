@@ -63,14 +63,6 @@ public:
 
     colourKernelShape() = default;
 
-    //- F and dF/d(r^2)
-    SPH_INLINE void FdF(const scalarPack r2, scalarPack& F, scalarPack& dF)
-    const
-    {
-        scalarPack W;
-        WFdF(r2, W, F, dF);
-    }
-
     //- W, F and dF/d(r^2)
     SPH_INLINE void WFdF
     (
