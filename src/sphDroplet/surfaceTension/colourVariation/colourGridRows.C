@@ -22,10 +22,11 @@ SPH_INLINE void addToPack(scalar* p, const scalarPack a)
 }
 
 
-//- op(nk, rx, ry, rz, W, F, dF) for the nodes nk .. nk + 7 of a row
-//  along z, of the rows of x from ia to ib, that the support of x crosses, at (rx, ry, rz) from x, with W,
-//  F and dF zero in the lanes past the row's part in the support (a node
-//  on the support's edge has W = F = 0, so rounding the ends is harmless)
+//- op(nk, rx, ry, rz, W, F, dF) for the nodes nk .. nk + 7 of a row along
+//  z (of the rows of x from ia to ib) that the support of x crosses, at
+//  (rx, ry, rz) from x, with W, F and dF zero in the lanes past the row's
+//  part in the support (a node on the support's edge has W = F = 0, so
+//  rounding the ends is harmless)
 template<class Op>
 SPH_INLINE void forRowPacks
 (
