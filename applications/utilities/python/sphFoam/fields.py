@@ -30,16 +30,22 @@ def readList(path):
     return vals.reshape(n, -1) if n and len(vals) > n else vals
 
 
-def writeVectors(path, values):
-    """Replace the values of a lagrangian vector field, its header kept"""
+def writeEntries(path, entries):
+    """Replace the entries of a lagrangian list file by the given lines of
+    text (e.g. "(x y z) cell" for positions), its header kept"""
     with open(path) as f:
         text = f.read()
     end = text.index("}", text.index("FoamFile")) + 1
-    body = "".join("(%.17g %.17g %.17g)\n" % tuple(v) for v in values)
+    body = "".join(e + "\n" for e in entries)
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
-        f.write(text[:end] + "\n\n%d\n(\n%s)\n" % (len(values), body))
+        f.write(text[:end] + "\n\n%d\n(\n%s)\n" % (len(entries), body))
     os.replace(tmp, path)
+
+
+def writeVectors(path, values):
+    """Replace the values of a lagrangian vector field, its header kept"""
+    writeEntries(path, ["(%.17g %.17g %.17g)" % tuple(v) for v in values])
 
 
 def timeDirs(case):
