@@ -83,7 +83,7 @@ weberNumber         30;
 endTime             $variables.T;
 writeInterval       #eval "$variables.T/40";
 vof { cellsPerRadius 15; wedgeAngle 5; maxCo 0.3; }
-sph { particlesPerDrop 2000; soundSpeedFactor 10; alpha 0.05; maxCo 0.3; }
+sph { particlesPerDrop 2000; soundSpeedFactor 10; alpha 0; maxCo 0.1; }
 DICT
 generate "$root/include/collisionDict" "$root/include/case"
 rm "$root/include/case/collisionDict"
@@ -94,7 +94,7 @@ sameCase "$ref/headOnCollision" "$root/include/case"
 cp "$tut/headOnCollision/collisionDict" "$root/pairwise.dict"
 foamDictionary "$root/pairwise.dict" -entry sph/surfaceTension -set pairwiseForce > /dev/null
 generate "$root/pairwise.dict" "$root/pairwise"
-diff <(expanded "$ref/headOnCollision/sph/constant/sphProperties" | sed 's/model *csf;/model pairwiseForce;/') \
+diff <(expanded "$ref/headOnCollision/sph/constant/sphProperties" | sed 's/model *colourVariation;/model pairwiseForce;/') \
     <(expanded "$root/pairwise/sph/constant/sphProperties" | sed 's/model *pairwiseForce;/model pairwiseForce;/') \
     || fail "sph/surfaceTension pairwiseForce: not the reference's sphProperties with that model"
 echo "  pairwise: the reference's sphProperties with model pairwiseForce"
@@ -102,10 +102,10 @@ echo "  pairwise: the reference's sphProperties with model pairwiseForce"
 # sph/properties: merged into the generated sphProperties, the rest kept
 cp "$tut/headOnCollision/collisionDict" "$root/props.dict"
 foamDictionary "$root/props.dict" -entry sph/properties \
-    -add "{ kernel wendlandC2; XSPH { epsilon 0; } equationOfState { pMin 0; } }" > /dev/null
+    -add "{ kernel cubicBSpline; XSPH { epsilon 0.5; } equationOfState { pMin 0; } }" > /dev/null
 generate "$root/props.dict" "$root/props"
 diff <(expanded "$ref/headOnCollision/sph/constant/sphProperties" \
-        | sed 's/^kernel .*/kernel wendlandC2;/; s/epsilon .*/epsilon 0;/; s/^\( *gamma .*\)/\1\n    pMin 0;/; s/  */ /g') \
+        | sed 's/^kernel .*/kernel cubicBSpline;/; s/epsilon .*/epsilon 0.5;/; s/^\( *gamma .*\)/\1\n    pMin 0;/; s/  */ /g') \
     <(expanded "$root/props/sph/constant/sphProperties" | sed 's/  */ /g') \
     || fail "sph/properties: not the reference's sphProperties with the three entries merged"
 echo "  properties: the reference's sphProperties with kernel, XSPH/epsilon and equationOfState/pMin merged"

@@ -263,9 +263,11 @@ Foam::collisionSetup::collisionSetup(const dictionary& dict)
         const scalar ten = 10;
         c0 = number(sph, "soundSpeedFactor", dimless, 1, false, VGREAT, &ten)*V;
     }
-    const scalar alpha = 0.05;
+    // No artificial viscosity and a step at which the energy-consistent
+    // surface force conserves energy (the template's models)
+    const scalar alpha = 0, sphCo = 0.1;
     sphAlpha = number(sph, "alpha", dimless, 0, false, 1, &alpha);
-    sphMaxCo = number(sph, "maxCo", dimless, 0, true, 1, &co);
+    sphMaxCo = number(sph, "maxCo", dimless, 0, true, 1, &sphCo);
 
     // A surface-tension model known to the solver; empty: the template's
     sphSurfaceTension = sph.getOrDefault<word>("surfaceTension", word::null);

@@ -21,13 +21,13 @@ Description
         endTime         2e-3;
         writeInterval   5e-5;
         vof { cellsPerRadius 15; wedgeAngle 5; maxCo 0.3; domain (6 3.5 3.5); }
-        sph { particlesPerDrop 2000; soundSpeedFactor 10; alpha 0.05; maxCo 0.3;
-              domain (20 4 4); surfaceTension pairwiseForce;
-              properties { kernel wendlandC2; hByDx 1.6; XSPH { epsilon 0; } } }
+        sph { particlesPerDrop 2000; soundSpeedFactor 10; alpha 0; maxCo 0.1;
+              domain (20 4 4); surfaceTension colourVariation;
+              properties { hByDx 2.4; } }
     \endverbatim
     (the vof and sph entries are optional; soundSpeed [m/s] replaces
     soundSpeedFactor; surfaceTension, a model of the solver's, replaces the
-    template's csf; properties, entries of sphProperties merged into the
+    template's colourVariation; properties, entries of sphProperties merged into the
     template's, may not set what the collisionDict sets). Domains are
     half-lengths in radii of the larger drop; the SPH one defaults to
     sphBound() and may not be smaller. An entry may carry its units, e.g.
