@@ -1,12 +1,13 @@
 #!/bin/bash
 # collisionCase writes, for the tutorials' collisionDicts, the same cases as
 # the reference in collisionCase/reference (written by the utility's first,
-# Python version; the SPH box since sized by collisionSetup::sphBound): every
+# Python version; the SPH box since sized by collisionSetup::sphBound, the
+# SPH models since the energy-consistent set of the template): every
 # dictionary compared as foamDictionary -expand reads
 # it, every Allrun line by line (comments aside); collisionParameters and
 # vof/system/liquidRegions are the C++ version's additions. Then:
 #  - a collisionDict written with #include, $variables, #eval and units
-#    gives the same cases;
+#    gives the same cases, and so does one without gas;
 #  - bad input stops it with a FatalIOError naming the file and the entry,
 #    a non-zero exit and no case written;
 #  - an existing output folder is left untouched (replaced only with -force).
@@ -89,6 +90,14 @@ generate "$root/include/collisionDict" "$root/include/case"
 rm "$root/include/case/collisionDict"
 cp "$ref/headOnCollision/collisionDict" "$root/include/case/"
 sameCase "$ref/headOnCollision" "$root/include/case"
+
+# Without gas (interFoam's stand-in for vacuum): air's ratios, the tutorial's
+cp "$tut/headOnCollision/collisionDict" "$root/noGas.dict"
+foamDictionary "$root/noGas.dict" -remove gas > /dev/null
+generate "$root/noGas.dict" "$root/noGas"
+rm "$root/noGas/collisionDict"
+cp "$ref/headOnCollision/collisionDict" "$root/noGas/"
+sameCase "$ref/headOnCollision" "$root/noGas"
 
 # sph/surfaceTension selects the solver's model; its other entries stay
 cp "$tut/headOnCollision/collisionDict" "$root/pairwise.dict"

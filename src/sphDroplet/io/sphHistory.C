@@ -27,8 +27,9 @@ Foam::sphHistory::sphHistory(const Time& runTime)
 
     energyFile_()
         << "# Energy of the cloud [J]" << nl
-        << "# total = kinetic + internal + surface; surface: the potential"
-        << " energy of a pair-force surface tension (0 for the others)" << nl
+        << "# total = kinetic + internal + surface; surface: the energy of"
+        << " a surface tension that has one (pairwiseForce, areaEnergy,"
+        << " colourVariation; 0 for the others)" << nl
         << "# Time" << tab << "kinetic" << tab << "internal" << tab
         << "total" << tab << "surface" << endl;
     conservationFile_()

@@ -198,15 +198,20 @@ Foam::collisionSetup::collisionSetup(const dictionary& dict)
 {
     checkKnown(dict, topEntries);
     const dictionary& liquid = subDictOf(dict, "liquid", liquidEntries, false);
-    const dictionary& gas = subDictOf(dict, "gas", gasEntries, false);
+    const dictionary& gas = subDictOf(dict, "gas", gasEntries, true);
     const dictionary& vof = subDictOf(dict, "vof", vofEntries, true);
     const dictionary& sph = subDictOf(dict, "sph", sphEntries, true);
 
     rho = number(liquid, "rho", dimDensity, 0, true, VGREAT);
     mu = number(liquid, "mu", dimDynamicViscosity, 0, true, VGREAT);
     sigma = number(liquid, "sigma", dimForce/dimLength, 0, true, VGREAT);
-    densityRatio = number(gas, "densityRatio", dimless, 0, true, 1e-3);
-    viscosityRatio = number(gas, "viscosityRatio", dimless, 0, true, 1);
+    // The gas is interFoam's stand-in for vacuum: by default air's ratios
+    // to water, which an SPH-only case does not use
+    const scalar rhoRatio = 1e-3, muRatio = 0.018;
+    densityRatio =
+        number(gas, "densityRatio", dimless, 0, true, 1e-3, &rhoRatio);
+    viscosityRatio =
+        number(gas, "viscosityRatio", dimless, 0, true, 1, &muRatio);
 
     D = number(dict, "diameter", dimLength, 0, true, VGREAT);
     const scalar one = 1, zero = 0, tenth = 0.1;

@@ -12,7 +12,8 @@ Description
 
     \verbatim
         liquid { rho 998; mu 1e-3; sigma 0.0728; }
-        gas { densityRatio 1e-3; viscosityRatio 0.018; }  // interFoam only
+        gas { densityRatio 1e-3; viscosityRatio 0.018; }  // interFoam only;
+                                    // optional, these by default
         diameter        300e-6;     // the larger drop
         sizeRatio       1;          // optional: d_small/d_large (<= 1)
         weberNumber     30;         // or: relativeVelocity 2.7;

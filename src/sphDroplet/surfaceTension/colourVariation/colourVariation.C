@@ -224,6 +224,36 @@ void Foam::surfaceTensions::colourVariation::gradients
 }
 
 
+const Foam::sphPairTerm* Foam::surfaceTensions::colourVariation::pairTerm
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const cellLinkedList&,
+    const sphKernel& kernel
+) const
+{
+    // D_j = dE/dx_j on the fixed grid, and P_j = - dE/dV_j
+    vectorField Dx;
+    gradients(cloud, rho, kernel, Dx, termP_);
+    termV_ = cloud.mass/rho;
+
+    // The grid follows the centre of mass: a uniform part that makes the
+    // forces sum to zero
+    const vector aBar = sum(Dx)/sum(cloud.mass);
+    termA_ = aBar - Dx/cloud.mass;
+
+    // P through the pressure gradient of the continuity form (or with the
+    // summation density the number-density form), as in areaEnergy
+    term_.numberDensity = numberDensity_;
+    term_.V = termV_.cdata();
+    term_.P = termP_.cdata();
+    term_.m = cloud.mass.cdata();
+    term_.rho = rho.cdata();
+    term_.a = termA_.cdata();
+    return &term_;
+}
+
+
 void Foam::surfaceTensions::colourVariation::addAcceleration
 (
     const sphParticles& cloud,
@@ -233,38 +263,8 @@ void Foam::surfaceTensions::colourVariation::addAcceleration
     vectorField& dUdt
 ) const
 {
-    // D_j = dE/dx_j on the fixed grid, and P_j = - dE/dV_j
-    vectorField Dx;
-    scalarField P;
-    gradients(cloud, rho, kernel, Dx, P);
-    const scalarField V(cloud.mass/rho);
-
-    // The grid follows the centre of mass: a uniform part that makes the
-    // forces sum to zero
-    const vector aBar = sum(Dx)/sum(cloud.mass);
-    const scalarField& m = cloud.mass;
-    forAll(dUdt, j)
-    {
-        dUdt[j] += aBar - Dx[j]/m[j];
-    }
-
-    // P through the pressure gradient of the continuity form (or with the
-    // summation density the number-density form), as in areaEnergy
-    const bool nd = numberDensity_;
-    neighbours.forEachNeighbour
-    (
-        cloud.x, kernel.rSupport2(),
-        [&](const label k, const label j, const vector& rkj, const scalar r2)
-        {
-            scalar Wt, Ft;
-            kernel.WF(r2, Wt, Ft);
-            const scalar cP = surfacePressureCoefficient
-            (
-                nd, V[k], V[j], P[k], P[j], m[k], m[j], rho[k], rho[j]
-            );
-            dUdt[k] -= (cP*Ft)*rkj;
-        }
-    );
+    pairTerm(cloud, rho, neighbours, kernel);
+    gatherTerm(term_, cloud.x, neighbours, kernel, rho, dUdt);
 }
 
 

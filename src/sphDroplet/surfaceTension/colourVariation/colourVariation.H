@@ -77,6 +77,7 @@ See also
 #include "surfaceTension.H"
 #include "areaEnergy.H"
 #include "colourGridRows.H"
+#include "sphPairTerm.H"
 
 namespace Foam
 {
@@ -87,6 +88,63 @@ class colourVariation
 :
     public surfaceTension
 {
+public:
+
+    //- The force as a term of the rate loop: the grid's part a_i (found
+    //  before the loop) and the surface pressure's pair sum
+    //  - sum_j c_ij F x_ij, c the continuity (or number-density) form
+    struct term
+    :
+        public sphPairTermOf<term>
+    {
+        bool numberDensity;
+        const scalar* V;
+        const scalar* P;
+        const scalar* m;
+        const scalar* rho;
+        const vector* a;
+
+        struct accumulator
+        {
+            scalar Vi, Pi, mi, rhoi;
+            vector s;
+        };
+
+        accumulator begin(const label i) const
+        {
+            return accumulator{V[i], P[i], m[i], rho[i], Zero};
+        }
+
+        inline void add
+        (
+            accumulator& acc,
+            const label j,
+            const scalar,
+            const scalar F,
+            const vector& xij
+        ) const
+        {
+            acc.s += surfacePressureCoefficient
+            (
+                numberDensity, acc.Vi, V[j], acc.Pi, P[j], acc.mi, m[j],
+                acc.rhoi, rho[j]
+            )*F*xij;
+        }
+
+        void end
+        (
+            const label i,
+            const accumulator& acc,
+            const scalar,
+            vector& dUdt
+        ) const
+        {
+            dUdt += a[i] - acc.s;
+        }
+    };
+
+private:
+
     //- Delta/dx, delta h and delta0 h
     scalar gridSpacing_;
     scalar threshold_;
@@ -150,6 +208,13 @@ class colourVariation
     //- The colour kernel's closed forms (set by the calibration)
     mutable colourKernelShape shape_;
 
+    //- The term's fields at the current positions: V, P and the grid's
+    //  acceleration
+    mutable scalarField termV_;
+    mutable scalarField termP_;
+    mutable vectorField termA_;
+    mutable term term_;
+
     //- The grid and its fields at the current positions
     struct state
     :
@@ -212,6 +277,20 @@ public:
     {
         return 1;
     }
+
+    //- The grid's passes are not neighbour loops: the term adds none
+    virtual label nTermLoops() const
+    {
+        return 0;
+    }
+
+    virtual const sphPairTerm* pairTerm
+    (
+        const sphParticles& cloud,
+        const scalarField& rho,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel
+    ) const;
 
     virtual void addAcceleration
     (
