@@ -30,6 +30,10 @@ Description
                       validation README runs it); colourVariationWendland
                       the same with Wendland C2 at h/dx 2 (1e4 cube and
                       the two drops only)
+      collision       collisionCase's template (what a generated collision
+                      case runs: colourVariation, Wendland C2 at h/dx 2,
+                      Morris, no MLS, no XSPH); collisionNoSurfaceForce
+                      the same without surface tension and viscosity
     The tutorials' dictionaries are read from $SPH_PROJECT_DIR/tutorials,
     so the figures follow the files.
 
@@ -81,13 +85,12 @@ const char* sphPropertiesText =
     " A2 9.54e9; A3 1.46e10; C1 2.2e9; C2 0; }";
 
 
-//- The sphProperties of a tutorial, relative to $SPH_PROJECT_DIR/tutorials
-dictionary tutorialDict(const std::string& relPath)
+//- A case's sphProperties, the case relative to $SPH_PROJECT_DIR
+dictionary caseDict(const std::string& relPath)
 {
     const fileName path
     (
-        getEnv("SPH_PROJECT_DIR")/"tutorials/sphDropletFoam"/relPath
-       /"constant/sphProperties"
+        getEnv("SPH_PROJECT_DIR")/relPath/"constant/sphProperties"
     );
     IFstream is(path);
     if (!is.good())
@@ -97,6 +100,23 @@ dictionary tutorialDict(const std::string& relPath)
             << " sourcing etc/bashrc)" << exit(FatalError);
     }
     return dictionary(is);
+}
+
+
+//- The sphProperties of a tutorial, relative to $SPH_PROJECT_DIR/tutorials
+dictionary tutorialDict(const std::string& relPath)
+{
+    return caseDict("tutorials/sphDropletFoam/" + relPath);
+}
+
+
+//- The surface tension and the laminar viscosity switched off
+void removeSurfaceForce(dictionary& dict)
+{
+    dictionary none;
+    none.add("model", word("none"));
+    dict.set("surfaceTension", none);
+    dict.set("viscosity", none);
 }
 
 
@@ -124,10 +144,24 @@ dictionary configuration(const std::string& name)
         dictionary dict(tutorialDict("headOnCoalescence"));
         if (name == "tutorialNoSurfaceForce")
         {
-            dictionary none;
-            none.add("model", word("none"));
-            dict.set("surfaceTension", none);
-            dict.set("viscosity", none);
+            removeSurfaceForce(dict);
+        }
+        return dict;
+    }
+    if (name == "collision" || name == "collisionNoSurfaceForce")
+    {
+        // What collisionCase generates: its template's models
+        dictionary dict
+        (
+            caseDict
+            (
+                "applications/utilities/preProcessing/collisionCase"
+                "/templates/sph"
+            )
+        );
+        if (name == "collisionNoSurfaceForce")
+        {
+            removeSurfaceForce(dict);
         }
         return dict;
     }
@@ -312,6 +346,8 @@ SPH_BENCHMARKS(staticDropPairwise);
 // the two drops only
 SPH_BENCHMARKS_ON(colourVariation, 22);
 SPH_BENCHMARKS_ON(colourVariationWendland, 22);
+SPH_BENCHMARKS_ON(collision, 22);
+SPH_BENCHMARKS_ON(collisionNoSurfaceForce, 22);
 
 
 int main(int argc, char** argv)

@@ -37,10 +37,13 @@ Foam::surfaceTensions::colourKernelShape::colourKernelShape
         scalar W, F, dF;
         WFdF(sqr(r), W, F, dF);
         const scalar F0 = q > 0 ? k.dWdr(r)/r : F;
+        // dF = dF/d(r^2) = (W'' - F)/(2 r^2)
+        const scalar dF0 = q > 0 ? (k.d2Wdr2(r) - F0)/(2*sqr(r)) : dF;
         if
         (
             mag(W - k.W(r)) > 1e-12*k.W(0)
          || mag(F - F0) > 1e-12*mag(k.dWdr(k.h())/k.h())
+         || mag(dF - dF0) > 1e-10*mag(k.d2Wdr2(0))/sqr(k.h())
         )
         {
             FatalErrorInFunction
