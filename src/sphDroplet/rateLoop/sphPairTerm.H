@@ -38,6 +38,57 @@ SourceFiles
 namespace Foam
 {
 
+//- The term alone, as a gather of its own over the neighbours (a model's
+//  addAcceleration): the sums of the loop, adding to dUdt
+template<class Term>
+void gatherTerm
+(
+    const Term& term,
+    const vectorField& x,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel,
+    const scalarField& rho,
+    vectorField& dUdt
+)
+{
+    struct gather
+    {
+        const Term& term;
+        const sphKernel& kernel;
+        const scalarField& rho;
+        vectorField& dUdt;
+
+        struct accumulator
+        {
+            const Term& term;
+            const sphKernel& kernel;
+            typename Term::accumulator a;
+
+            SPH_INLINE void addPack(const pairPack& p)
+            {
+                scalarPack W, F;
+                kernel.WF(p, W, F);
+                term.addPack(a, p, W, F);
+            }
+        };
+
+        accumulator begin(const label i) const
+        {
+            return accumulator{term, kernel, term.begin(i)};
+        }
+
+        void end(const label i, const accumulator& acc) const
+        {
+            term.end(i, acc.a, rho[i], dUdt[i]);
+        }
+    };
+
+    neighbours.gatherPacks
+    (
+        x, kernel.rSupport2(), gather{term, kernel, rho, dUdt}
+    );
+}
+
 class sphPairTerm
 {
 public:
@@ -52,6 +103,16 @@ public:
     (
         const fusedRateLoop& loop,
         const shiftingTerm& shift
+    ) const = 0;
+
+    //- The term alone, as a gather of its own (gatherTerm), adding to dUdt
+    virtual void gatherIn
+    (
+        const vectorField& x,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel,
+        const scalarField& rho,
+        vectorField& dUdt
     ) const = 0;
 };
 
@@ -129,6 +190,22 @@ public:
         );
     }
 
+    virtual void gatherIn
+    (
+        const vectorField& x,
+        const cellLinkedList& neighbours,
+        const sphKernel& kernel,
+        const scalarField& rho,
+        vectorField& dUdt
+    ) const
+    {
+        gatherTerm
+        (
+            static_cast<const Derived&>(*this), x, neighbours, kernel, rho,
+            dUdt
+        );
+    }
+
     //- The neighbours of a pack one by one, in their order
     template<class Accumulator>
     SPH_INLINE void addPack
@@ -182,57 +259,6 @@ struct noPairTerm
     void end(const label, const accumulator&, const scalar, vector&) const
     {}
 };
-
-//- The term alone, as a gather of its own over the neighbours (a model's
-//  addAcceleration): the sums of the loop, adding to dUdt
-template<class Term>
-void gatherTerm
-(
-    const Term& term,
-    const vectorField& x,
-    const cellLinkedList& neighbours,
-    const sphKernel& kernel,
-    const scalarField& rho,
-    vectorField& dUdt
-)
-{
-    struct gather
-    {
-        const Term& term;
-        const sphKernel& kernel;
-        const scalarField& rho;
-        vectorField& dUdt;
-
-        struct accumulator
-        {
-            const Term& term;
-            const sphKernel& kernel;
-            typename Term::accumulator a;
-
-            SPH_INLINE void addPack(const pairPack& p)
-            {
-                scalarPack W, F;
-                kernel.WF(p, W, F);
-                term.addPack(a, p, W, F);
-            }
-        };
-
-        accumulator begin(const label i) const
-        {
-            return accumulator{term, kernel, term.begin(i)};
-        }
-
-        void end(const label i, const accumulator& acc) const
-        {
-            term.end(i, acc.a, rho[i], dUdt[i]);
-        }
-    };
-
-    neighbours.gatherPacks
-    (
-        x, kernel.rSupport2(), gather{term, kernel, rho, dUdt}
-    );
-}
 
 } // End namespace Foam
 

@@ -254,20 +254,6 @@ const Foam::sphPairTerm* Foam::surfaceTensions::colourVariation::pairTerm
 }
 
 
-void Foam::surfaceTensions::colourVariation::addAcceleration
-(
-    const sphParticles& cloud,
-    const scalarField& rho,
-    const cellLinkedList& neighbours,
-    const sphKernel& kernel,
-    vectorField& dUdt
-) const
-{
-    pairTerm(cloud, rho, neighbours, kernel);
-    gatherTerm(term_, cloud.x, neighbours, kernel, rho, dUdt);
-}
-
-
 void Foam::surfaceTensions::colourVariation::addPressure
 (
     const sphParticles& cloud,

@@ -292,15 +292,6 @@ public:
         const sphKernel& kernel
     ) const;
 
-    virtual void addAcceleration
-    (
-        const sphParticles& cloud,
-        const scalarField& rho,
-        const cellLinkedList& neighbours,
-        const sphKernel& kernel,
-        vectorField& dUdt
-    ) const;
-
     //- The surface pressure P, which acts as a pressure in the momentum
     //  equation, is part of the mechanical pressure
     virtual void addPressure

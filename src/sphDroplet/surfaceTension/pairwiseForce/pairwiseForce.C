@@ -193,20 +193,6 @@ const Foam::sphPairTerm* Foam::surfaceTensions::pairwiseForce::pairTerm
 }
 
 
-void Foam::surfaceTensions::pairwiseForce::addAcceleration
-(
-    const sphParticles& cloud,
-    const scalarField& rho,
-    const cellLinkedList& neighbours,
-    const sphKernel& kernel,
-    vectorField& dUdt
-) const
-{
-    pairTerm(cloud, rho, neighbours, kernel);
-    gatherTerm(term_, cloud.x, neighbours, kernel, rho, dUdt);
-}
-
-
 Foam::scalar Foam::surfaceTensions::pairwiseForce::surfaceEnergy
 (
     const sphParticles& cloud,

@@ -242,15 +242,6 @@ public:
         const sphKernel& kernel
     ) const;
 
-    virtual void addAcceleration
-    (
-        const sphParticles& cloud,
-        const scalarField& rho,
-        const cellLinkedList& neighbours,
-        const sphKernel& kernel,
-        vectorField& dUdt
-    ) const;
-
     virtual scalar surfaceEnergy
     (
         const sphParticles& cloud,

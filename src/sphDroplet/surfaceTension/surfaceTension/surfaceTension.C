@@ -1,4 +1,5 @@
 #include "surfaceTension.H"
+#include "sphPairTerm.H"
 #include "sphDictionaryCheck.H"
 
 namespace Foam
@@ -107,4 +108,24 @@ Foam::autoPtr<Foam::surfaceTension> Foam::surfaceTension::New
     }
     Info<< endl;
     return modelPtr;
+}
+
+
+void Foam::surfaceTension::addAcceleration
+(
+    const sphParticles& cloud,
+    const scalarField& rho,
+    const cellLinkedList& neighbours,
+    const sphKernel& kernel,
+    vectorField& dUdt
+) const
+{
+    const sphPairTerm* term = pairTerm(cloud, rho, neighbours, kernel);
+    if (!term)
+    {
+        FatalErrorInFunction
+            << type() << " has neither a pair term nor its own acceleration"
+            << exit(FatalError);
+    }
+    term->gatherIn(cloud.x, neighbours, kernel, rho, dUdt);
 }

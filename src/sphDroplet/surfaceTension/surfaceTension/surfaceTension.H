@@ -195,7 +195,8 @@ public:
     }
 
     //- Add the surface-tension acceleration to dUdt, for the cloud sorted
-    //  by the neighbour list, with densities rho
+    //  by the neighbour list, with densities rho: by default the pair
+    //  term's own gather (a model without a term overrides it)
     virtual void addAcceleration
     (
         const sphParticles& cloud,
@@ -203,7 +204,7 @@ public:
         const cellLinkedList& neighbours,
         const sphKernel& kernel,
         vectorField& dUdt
-    ) const = 0;
+    ) const;
 
     //- Potential (surface) energy of the model [J], for the energy
     //  balance; 0 for a model without a potential
