@@ -93,6 +93,11 @@ SPH_INLINE void scatterRows
     const colourGradient& g
 )
 {
+    // The pointers as locals: the stores through them could alias g
+    scalar* const gx = g.gx;
+    scalar* const gy = g.gy;
+    scalar* const gz = g.gz;
+    scalar* const gc = g.c;
     for (label o = 0; o < n; ++o)
     {
         const label j = order[o];
@@ -108,12 +113,12 @@ SPH_INLINE void scatterRows
             ) __attribute__((always_inline))
             {
                 const scalarPack VF = Vj*F;
-                addToPack(g.gx + nk, VF*rx);
-                addToPack(g.gy + nk, VF*ry);
-                addToPack(g.gz + nk, VF*rz);
+                addToPack(gx + nk, VF*rx);
+                addToPack(gy + nk, VF*ry);
+                addToPack(gz + nk, VF*rz);
                 if (Levels)
                 {
-                    addToPack(g.c + nk, Vj*W);
+                    addToPack(gc + nk, Vj*W);
                 }
             }
         );

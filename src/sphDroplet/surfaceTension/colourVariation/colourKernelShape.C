@@ -17,10 +17,17 @@ Foam::surfaceTensions::colourKernelShape::colourKernelShape
     if (wendland_)
     {
         sigma_ = 21/(16*pi*pow3(k.h()));
+        cF_ = -5*sigma_/h2_;
+        cdF_ = 3.75*sigma_/h4_;
     }
     else if (k.type() == "cubicBSpline")
     {
         sigma_ = 1/(pi*pow3(k.h()));
+        cW2_ = 0.25*sigma_;
+        cF_ = sigma_/h2_;
+        cF2_ = -0.75*sigma_/h2_;
+        cdF_ = 1.125*sigma_/h4_;
+        cdF2_ = 0.375*sigma_/h4_;
     }
     else
     {

@@ -40,6 +40,11 @@ class colourKernelShape
     scalar h2_ = 1;
     scalar h4_ = 1;
 
+    //- The closed forms' coefficients, set once: a division left in the
+    //  loops is redone for every pack, since the compiler may not hoist
+    //  one out of the kernel's branch
+    scalar cW2_ = 0, cF_ = 0, cF2_ = 0, cdF_ = 0, cdF2_ = 0;
+
     //- q, and q bounded away from 0 for the 1/q of dF (whose term,
     //  2 dF (r.q) r, vanishes at r = 0)
     SPH_INLINE void qOf(const scalarPack r2, scalarPack& q, scalarPack& qd)
@@ -80,8 +85,8 @@ public:
             const scalarPack b = positive(1 - 0.5*q);
             const scalarPack b2 = b*b;
             W = (sigma_*b2)*b2*(2*q + 1);
-            F = (-5*sigma_/h2_)*b2*b;
-            dF = (3.75*sigma_/h4_)*b2/qd;
+            F = cF_*b2*b;
+            dF = cdF_*b2/qd;
             return;
         }
         // Cubic B-spline: W = s (1 - 3q^2/2 + 3q^3/4) below q = 1 and
@@ -92,19 +97,19 @@ public:
         (
             inner,
             sigma_*(1 - q*q*(1.5 - 0.75*q)),
-            (0.25*sigma_)*t*t*t
+            cW2_*t*t*t
         );
         F = select
         (
             inner,
-            (sigma_/h2_)*(2.25*q - 3),
-            (-0.75*sigma_/h2_)*t*t/qd
+            cF_*(2.25*q - 3),
+            cF2_*t*t/qd
         );
         dF = select
         (
             inner,
-            (1.125*sigma_/h4_)/qd,
-            (0.375*sigma_/h4_)*t*(2 + q)/(qd*qd*qd)
+            cdF_/qd,
+            cdF2_*t*(2 + q)/(qd*qd*qd)
         );
     }
 
