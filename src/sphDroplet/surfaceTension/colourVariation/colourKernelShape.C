@@ -9,25 +9,25 @@ Foam::surfaceTensions::colourKernelShape::colourKernelShape
 :
     wendland_(k.type() == "wendlandC2"),
     invH_(1/k.h()),
-    sigma_(0),
-    h2_(sqr(k.h())),
-    h4_(sqr(sqr(k.h())))
+    sigma_(0)
 {
+    const scalar h2 = sqr(k.h());
+    const scalar h4 = sqr(h2);
     const scalar pi = constant::mathematical::pi;
     if (wendland_)
     {
         sigma_ = 21/(16*pi*pow3(k.h()));
-        cF_ = -5*sigma_/h2_;
-        cdF_ = 3.75*sigma_/h4_;
+        cF_ = -5*sigma_/h2;
+        cdF_ = 3.75*sigma_/h4;
     }
     else if (k.type() == "cubicBSpline")
     {
         sigma_ = 1/(pi*pow3(k.h()));
         cW2_ = 0.25*sigma_;
-        cF_ = sigma_/h2_;
-        cF2_ = -0.75*sigma_/h2_;
-        cdF_ = 1.125*sigma_/h4_;
-        cdF2_ = 0.375*sigma_/h4_;
+        cF_ = sigma_/h2;
+        cF2_ = -0.75*sigma_/h2;
+        cdF_ = 1.125*sigma_/h4;
+        cdF2_ = 0.375*sigma_/h4;
     }
     else
     {

@@ -37,8 +37,6 @@ class colourKernelShape
     bool wendland_ = false;
     scalar invH_ = 0;
     scalar sigma_ = 0;
-    scalar h2_ = 1;
-    scalar h4_ = 1;
 
     //- The closed forms' coefficients, set once: a division left in the
     //  loops is redone for every pack, since the compiler may not hoist
