@@ -28,7 +28,7 @@ endforeach()
 
 # Case tests on the reduced tutorial
 foreach(caseTest Conservation Outputs Restart BadInput Removal Threads Outcome StaticDrop
-        StretchLattice SurfaceArea BlowUp KillDuringWrite Parallel)
+        StretchLattice SurfaceArea ForceSplit BlowUp KillDuringWrite Parallel)
     add_test(NAME case.${caseTest}
         COMMAND bash ${CASES}/test${caseTest}.sh)
 endforeach()

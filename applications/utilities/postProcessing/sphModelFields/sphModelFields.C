@@ -33,6 +33,12 @@ Description
         continuum's 2 mu e:e = 3 W/m^3 (the l = 2 oscillation's flow at a
         drop's centre).
 
+      - colourVariation (when it is the case's model): colourForce, the
+        grid's force -dE/dx (with the uniform part that keeps the centre of
+        mass) [N]; colourPressure, P = -dE/dV [Pa]; colourPressureForce and
+        pressureForce, the solver's SPH pressure gradient of P and of the
+        equation of state's pressureEos [Pa], each alone [N]. At rest the
+        three forces sum to zero; in the continuum the first two cancel.
     The strength and the offset of pairwiseForce are reported in the log.
 
     With -lattice <hByDx>, no case is read: it prints pairwiseForce's
@@ -58,6 +64,7 @@ Usage
 #include "sphOperators.H"
 #include "csf.H"
 #include "pairwiseForce.H"
+#include "colourVariation.H"
 #include "latticeSplit.H"
 #include "surfaceArea.H"
 
@@ -234,6 +241,73 @@ void writePairPressure(const Time& runTime, const sphSystem& sph)
 }
 
 
+void writeColourForces(const Time& runTime, const sphSystem& sph)
+{
+    const surfaceTensions::colourVariation* model =
+        dynamic_cast<const surfaceTensions::colourVariation*>
+        (
+            &sph.surfaceTensionModel()
+        );
+    if (!model)
+    {
+        return;
+    }
+    const sphParticles& cloud = sph.cloud();
+    const sphKernel& kernel = sph.kernel();
+    const scalarField& rho = cloud.rho;
+    const scalarField& m = cloud.mass;
+
+    // The grid's force -dE/dx with the uniform part that keeps the centre
+    // of mass (as colourVariation's pair term applies it), and P
+    vectorField Dx;
+    scalarField P;
+    model->gradients(cloud, rho, kernel, Dx, P);
+    const vector aBar(sum(Dx)/sum(m));
+    const vectorField colourForce(m*aBar - Dx);
+
+    scalarField pEos(cloud.size());
+    forAll(pEos, i)
+    {
+        pEos[i] = sph.eos().p(rho[i], cloud.e[i]);
+    }
+
+    // The SPH pressure gradient's forces of P and of the equation of
+    // state's p, each alone, in the solver's pair form
+    const bool continuity =
+        sph.treatment() == sphSystem::densityTreatment::continuity;
+    vectorField colourPressureForce(cloud.size(), Zero);
+    vectorField pressureForce(cloud.size(), Zero);
+    sph.neighbours().forEachNeighbour
+    (
+        cloud.x,
+        kernel.rSupport2(),
+        [&](const label i, const label j, const vector& rij, const scalar r2)
+        {
+            scalar W, F;
+            kernel.WF(r2, W, F);
+            const scalar mmF = m[i]*m[j]*F;
+            const scalar PP =
+                continuity
+              ? (P[i] + P[j])/(rho[i]*rho[j])
+              : P[i]/sqr(rho[i]) + P[j]/sqr(rho[j]);
+            const scalar pp =
+                continuity
+              ? (pEos[i] + pEos[j])/(rho[i]*rho[j])
+              : pEos[i]/sqr(rho[i]) + pEos[j]/sqr(rho[j]);
+            colourPressureForce[i] -= (mmF*PP)*rij;
+            pressureForce[i] -= (mmF*pp)*rij;
+        }
+    );
+
+    const labelList& written = cloud.origId;
+    writeField(runTime, "colourForce", written, colourForce);
+    writeField(runTime, "colourPressure", written, P);
+    writeField(runTime, "colourPressureForce", written, colourPressureForce);
+    writeField(runTime, "pressureEos", written, pEos);
+    writeField(runTime, "pressureForce", written, pressureForce);
+}
+
+
 void writeViscousHeating
 (
     const Time& runTime,
@@ -387,6 +461,7 @@ int main(int argc, char *argv[])
         writeField(runTime, "surfaceArea", cloud.origId, area);
         Info<< "    surface area " << sum(area) << " m^2" << endl;
         writePairPressure(runTime, sph);
+        writeColourForces(runTime, sph);
         writeViscousHeating(runTime, sph, sphProperties, dx, mesh.bounds());
         Info<< "    wrote the fields of " << cloud.size() << " particles"
             << endl;

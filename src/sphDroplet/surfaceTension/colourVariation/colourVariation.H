@@ -236,7 +236,14 @@ private:
         const sphKernel& kernel
     ) const;
 
+public:
+
+    TypeName("colourVariation");
+
+    explicit colourVariation(const dictionary& dict);
+
     //- dE/dx at a fixed grid (Dx) and the surface pressure P = - dE/dV
+    //  (public for sphModelFields' split of the forces)
     void gradients
     (
         const sphParticles& cloud,
@@ -245,13 +252,6 @@ private:
         vectorField& Dx,
         scalarField& P
     ) const;
-
-
-public:
-
-    TypeName("colourVariation");
-
-    explicit colourVariation(const dictionary& dict);
 
     //- Delta^3 sum psi(|G|)/dx^2 for the half-space cubic lattice of
     //  spacing dx with V = dx^3, per unit plane area, less the ripple
