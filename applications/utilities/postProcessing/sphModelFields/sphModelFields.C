@@ -63,8 +63,7 @@ Usage
 #include "sphCloudIO.H"
 #include "sphOperators.H"
 #include "csf.H"
-#include "pairwiseForce.H"
-#include "colourVariation.H"
+#include "pressureSplits.H"
 #include "latticeSplit.H"
 #include "surfaceArea.H"
 
@@ -75,39 +74,6 @@ using namespace Foam;
 namespace
 {
 
-//- Write values of the cloud in neighbour-list order as a field of the
-//  written cloud: written[i] is the particle's index in the written cloud
-template<class Type>
-void writeField
-(
-    const Time& runTime,
-    const word& name,
-    const labelList& written,
-    const List<Type>& values
-)
-{
-    IOField<Type> field
-    (
-        IOobject
-        (
-            name,
-            runTime.timeName(),
-            cloud::prefix/"sphCloud",
-            runTime,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        values.size()
-    );
-    forAll(values, k)
-    {
-        field[written[k]] = values[k];
-    }
-    field.write();
-}
-
-
 //- csf's fields; returns the outward normal n = -grad c of every particle
 vectorField writeCurvature(const Time& runTime, const sphSystem& sph)
 {
@@ -116,8 +82,7 @@ vectorField writeCurvature(const Time& runTime, const sphSystem& sph)
     const cellLinkedList& neighbours = sph.neighbours();
 
     autoPtr<surfaceTensions::csf> defaults;
-    const surfaceTensions::csf* model =
-        dynamic_cast<const surfaceTensions::csf*>(&sph.surfaceTensionModel());
+    const surfaceTensions::csf* model = modelOf<surfaceTensions::csf>(sph);
     if (!model)
     {
         dictionary dict;
@@ -182,129 +147,6 @@ vectorField writeCurvature(const Time& runTime, const sphSystem& sph)
     writeField(runTime, "depth", written, depth);
     writeField(runTime, "nSurface", written, nSurface);
     return n;
-}
-
-
-void writePairPressure(const Time& runTime, const sphSystem& sph)
-{
-    const surfaceTensions::pairwiseForce* model =
-        dynamic_cast<const surfaceTensions::pairwiseForce*>
-        (
-            &sph.surfaceTensionModel()
-        );
-    if (!model)
-    {
-        return;
-    }
-    const sphParticles& cloud = sph.cloud();
-    const sphKernel& kernel = sph.kernel();
-    const scalarField& rho = cloud.rho;
-    const scalarField& m = cloud.mass;
-
-    scalarField pPair(cloud.size(), Zero);
-    model->addPressure(cloud, rho, sph.neighbours(), kernel, pPair);
-    Info<< "    pairwiseForce: strength " << model->strength() << " N, offset "
-        << model->pressureOffset() << " Pa" << endl;
-
-    // p_v = rho/(6 m) sum_j r_ij . F_ij
-    const scalarField virialPair(3*m*pPair/rho);
-
-    scalarField pEos(cloud.size());
-    forAll(pEos, i)
-    {
-        pEos[i] = sph.eos().p(rho[i], cloud.e[i]) + model->pressureOffset();
-    }
-    const bool continuity =
-        sph.treatment() == sphSystem::densityTreatment::continuity;
-    scalarField virialPressure(cloud.size(), Zero);
-    sph.neighbours().forEachNeighbour
-    (
-        cloud.x,
-        kernel.rSupport2(),
-        [&](const label i, const label j, const vector&, const scalar r2)
-        {
-            scalar W, F;
-            kernel.WF(r2, W, F);
-            // The pair term of sphSystem's pressure gradient
-            const scalar Pij =
-                continuity
-              ? (pEos[i] + pEos[j])/(rho[i]*rho[j])
-              : pEos[i]/sqr(rho[i]) + pEos[j]/sqr(rho[j]);
-            virialPressure[i] -= 0.5*m[i]*m[j]*Pij*F*r2;
-        }
-    );
-
-    const labelList& written = cloud.origId;
-    writeField(runTime, "pPair", written, pPair);
-    writeField(runTime, "virialPair", written, virialPair);
-    writeField(runTime, "virialPressure", written, virialPressure);
-}
-
-
-void writeColourForces(const Time& runTime, const sphSystem& sph)
-{
-    const surfaceTensions::colourVariation* model =
-        dynamic_cast<const surfaceTensions::colourVariation*>
-        (
-            &sph.surfaceTensionModel()
-        );
-    if (!model)
-    {
-        return;
-    }
-    const sphParticles& cloud = sph.cloud();
-    const sphKernel& kernel = sph.kernel();
-    const scalarField& rho = cloud.rho;
-    const scalarField& m = cloud.mass;
-
-    // The grid's force -dE/dx with the uniform part that keeps the centre
-    // of mass (as colourVariation's pair term applies it), and P
-    vectorField Dx;
-    scalarField P;
-    model->gradients(cloud, rho, kernel, Dx, P);
-    const vector aBar(sum(Dx)/sum(m));
-    const vectorField colourForce(m*aBar - Dx);
-
-    scalarField pEos(cloud.size());
-    forAll(pEos, i)
-    {
-        pEos[i] = sph.eos().p(rho[i], cloud.e[i]);
-    }
-
-    // The SPH pressure gradient's forces of P and of the equation of
-    // state's p, each alone, in the solver's pair form
-    const bool continuity =
-        sph.treatment() == sphSystem::densityTreatment::continuity;
-    vectorField colourPressureForce(cloud.size(), Zero);
-    vectorField pressureForce(cloud.size(), Zero);
-    sph.neighbours().forEachNeighbour
-    (
-        cloud.x,
-        kernel.rSupport2(),
-        [&](const label i, const label j, const vector& rij, const scalar r2)
-        {
-            scalar W, F;
-            kernel.WF(r2, W, F);
-            const scalar mmF = m[i]*m[j]*F;
-            const scalar PP =
-                continuity
-              ? (P[i] + P[j])/(rho[i]*rho[j])
-              : P[i]/sqr(rho[i]) + P[j]/sqr(rho[j]);
-            const scalar pp =
-                continuity
-              ? (pEos[i] + pEos[j])/(rho[i]*rho[j])
-              : pEos[i]/sqr(rho[i]) + pEos[j]/sqr(rho[j]);
-            colourPressureForce[i] -= (mmF*PP)*rij;
-            pressureForce[i] -= (mmF*pp)*rij;
-        }
-    );
-
-    const labelList& written = cloud.origId;
-    writeField(runTime, "colourForce", written, colourForce);
-    writeField(runTime, "colourPressure", written, P);
-    writeField(runTime, "colourPressureForce", written, colourPressureForce);
-    writeField(runTime, "pressureEos", written, pEos);
-    writeField(runTime, "pressureForce", written, pressureForce);
 }
 
 
