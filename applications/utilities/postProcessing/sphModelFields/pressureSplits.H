@@ -19,6 +19,19 @@ Description
 namespace Foam
 {
 
+//- The equation of state's pressure of each particle, plus offset
+inline scalarField eosPressures(const sphSystem& sph, const scalar offset)
+{
+    const sphParticles& cloud = sph.cloud();
+    scalarField p(cloud.size());
+    forAll(p, i)
+    {
+        p[i] = sph.eos().p(cloud.rho[i], cloud.e[i]) + offset;
+    }
+    return p;
+}
+
+
 inline void writePairPressure(const Time& runTime, const sphSystem& sph)
 {
     const auto* model = modelOf<surfaceTensions::pairwiseForce>(sph);
@@ -39,11 +52,7 @@ inline void writePairPressure(const Time& runTime, const sphSystem& sph)
     // p_v = rho/(6 m) sum_j r_ij . F_ij
     const scalarField virialPair(3*m*pPair/rho);
 
-    scalarField pEos(cloud.size());
-    forAll(pEos, i)
-    {
-        pEos[i] = sph.eos().p(rho[i], cloud.e[i]) + model->pressureOffset();
-    }
+    const scalarField pEos(eosPressures(sph, model->pressureOffset()));
     const bool continuity =
         sph.treatment() == sphSystem::densityTreatment::continuity;
     scalarField virialPressure(cloud.size(), Zero);
@@ -89,11 +98,7 @@ inline void writeColourForces(const Time& runTime, const sphSystem& sph)
     const vector aBar(sum(Dx)/sum(m));
     const vectorField colourForce(m*aBar - Dx);
 
-    scalarField pEos(cloud.size());
-    forAll(pEos, i)
-    {
-        pEos[i] = sph.eos().p(rho[i], cloud.e[i]);
-    }
+    const scalarField pEos(eosPressures(sph, 0));
 
     // The SPH pressure gradient's forces of P and of the equation of
     // state's p, each alone, in the solver's pair form
