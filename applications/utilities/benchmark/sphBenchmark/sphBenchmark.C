@@ -148,6 +148,20 @@ dictionary configuration(const std::string& name)
         }
         return dict;
     }
+    if (name == "collisionCentral2" || name == "collisionCentral4")
+    {
+        // The same with the colour's gradient by differences on the grid
+        dictionary dict(caseDict
+        (
+            "applications/utilities/preProcessing/collisionCase"
+            "/templates/sph"
+        ));
+        dict.subDict("surfaceTension").set
+        (
+            "gridGradient", word(name == "collisionCentral2" ? "central2" : "central4")
+        );
+        return dict;
+    }
     if (name == "collision" || name == "collisionNoSurfaceForce")
     {
         // What collisionCase generates: its template's models
@@ -347,6 +361,8 @@ SPH_BENCHMARKS(staticDropPairwise);
 SPH_BENCHMARKS_ON(colourVariation, 22);
 SPH_BENCHMARKS_ON(colourVariationWendland, 22);
 SPH_BENCHMARKS_ON(collision, 22);
+SPH_BENCHMARKS_ON(collisionCentral2, 22);
+SPH_BENCHMARKS_ON(collisionCentral4, 22);
 SPH_BENCHMARKS_ON(collisionNoSurfaceForce, 22);
 
 
