@@ -33,7 +33,9 @@ Description
       collision       collisionCase's template (what a generated collision
                       case runs: colourVariation, Wendland C2 at h/dx 2,
                       Morris, no MLS, no XSPH); collisionNoSurfaceForce
-                      the same without surface tension and viscosity
+                      the same without surface tension and viscosity;
+                      collisionCentral2, collisionCentral4 the same with
+                      the colour's gradient by differences on the grid
     The tutorials' dictionaries are read from $SPH_PROJECT_DIR/tutorials,
     so the figures follow the files.
 
@@ -151,14 +153,18 @@ dictionary configuration(const std::string& name)
     if (name == "collisionCentral2" || name == "collisionCentral4")
     {
         // The same with the colour's gradient by differences on the grid
-        dictionary dict(caseDict
+        dictionary dict
         (
-            "applications/utilities/preProcessing/collisionCase"
-            "/templates/sph"
-        ));
+            caseDict
+            (
+                "applications/utilities/preProcessing/collisionCase"
+                "/templates/sph"
+            )
+        );
         dict.subDict("surfaceTension").set
         (
-            "gridGradient", word(name == "collisionCentral2" ? "central2" : "central4")
+            "gridGradient",
+            word(name == "collisionCentral2" ? "central2" : "central4")
         );
         return dict;
     }
