@@ -18,10 +18,6 @@ const word model("colourVariation");
 //  both
 const std::string windowed("colourVariation; levels (0.8 0.95)");
 
-//- The colour's gradient by central differences on the grid
-const std::string central2("colourVariation; gridGradient central2");
-const std::string central4("colourVariation; gridGradient central4");
-
 //- Summation densities m n(x) of the cloud, with the analytic kernel
 scalarField summationRho
 (
@@ -69,7 +65,7 @@ INSTANTIATE_TEST_SUITE_P
     colourVariation, colourVariationJitter,
     ::testing::Combine
     (
-        ::testing::Values(std::string(model), windowed, central2, central4),
+        ::testing::Values(std::string(model), windowed),
         ::testing::Values(0.3, 0.7)
     )
 );
@@ -80,7 +76,7 @@ class colourVariationModel : public ::testing::TestWithParam<std::string> {};
 INSTANTIATE_TEST_SUITE_P
 (
     colourVariation, colourVariationModel,
-    ::testing::Values(std::string(model), windowed, central2, central4)
+    ::testing::Values(std::string(model), windowed)
 );
 
 
@@ -167,14 +163,13 @@ TEST_P(colourVariationModel, latticeBallEnergyIsSigmaTimesItsArea)
 {
     // The area of the ball, and by default the lattice's ripple inside it
     // (about 0.008 sigma dx^2 per particle at the default threshold), which
-    // the levels leave out and the differences do not see (its period dx is
-    // two nodes)
+    // the levels leave out
     ballCase b(GetParam(), 10, 0);
     b.model->prepare(b.cloud, b.cloud.rho, b.kernel());
     const scalar R =
         std::cbrt(3*b.cloud.size()/(4*constant::mathematical::pi))*energyDx;
     const scalar A = 4*constant::mathematical::pi*sqr(R);
-    const scalar expected = GetParam() == model ? 1.03 : 1.0;
+    const scalar expected = GetParam() == windowed ? 1.0 : 1.03;
     EXPECT_NEAR(b.energy()/(0.0728*A), expected, 0.01);
 }
 
@@ -198,8 +193,7 @@ TEST(colourVariation, badEntriesAreRefusedWithTheirNames)
         const std::string entry
       : {
             "sigmaa 1;", "gridSpacing 0;", "threshold 2;",
-            "levels (0.5 0.4);", "levels (0.2);", "gridGradient central3;",
-            "gridGradient central2; levels (0.8 0.95);"
+            "levels (0.5 0.4);", "levels (0.2);"
         }
     )
     {

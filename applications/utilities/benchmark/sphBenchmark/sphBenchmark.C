@@ -33,9 +33,7 @@ Description
       collision       collisionCase's template (what a generated collision
                       case runs: colourVariation, Wendland C2 at h/dx 2,
                       Morris, no MLS, no XSPH); collisionNoSurfaceForce
-                      the same without surface tension and viscosity;
-                      collisionCentral2, collisionCentral4 the same with
-                      the colour's gradient by differences on the grid
+                      the same without surface tension and viscosity
     The tutorials' dictionaries are read from $SPH_PROJECT_DIR/tutorials,
     so the figures follow the files.
 
@@ -148,24 +146,6 @@ dictionary configuration(const std::string& name)
         {
             removeSurfaceForce(dict);
         }
-        return dict;
-    }
-    if (name == "collisionCentral2" || name == "collisionCentral4")
-    {
-        // The same with the colour's gradient by differences on the grid
-        dictionary dict
-        (
-            caseDict
-            (
-                "applications/utilities/preProcessing/collisionCase"
-                "/templates/sph"
-            )
-        );
-        dict.subDict("surfaceTension").set
-        (
-            "gridGradient",
-            word(name == "collisionCentral2" ? "central2" : "central4")
-        );
         return dict;
     }
     if (name == "collision" || name == "collisionNoSurfaceForce")
@@ -367,8 +347,6 @@ SPH_BENCHMARKS(staticDropPairwise);
 SPH_BENCHMARKS_ON(colourVariation, 22);
 SPH_BENCHMARKS_ON(colourVariationWendland, 22);
 SPH_BENCHMARKS_ON(collision, 22);
-SPH_BENCHMARKS_ON(collisionCentral2, 22);
-SPH_BENCHMARKS_ON(collisionCentral4, 22);
 SPH_BENCHMARKS_ON(collisionNoSurfaceForce, 22);
 
 

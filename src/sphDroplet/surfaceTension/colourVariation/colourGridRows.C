@@ -80,8 +80,7 @@ SPH_INLINE void forRowPacks
 }
 
 
-// Mode: 0 the gradient, 1 the gradient and the colour, 2 the colour alone
-template<int Mode>
+template<bool Levels>
 SPH_INLINE void scatterRows
 (
     const colourGrid& s,
@@ -113,14 +112,11 @@ SPH_INLINE void scatterRows
                 const scalarPack
             ) __attribute__((always_inline))
             {
-                if (Mode != 2)
-                {
-                    const scalarPack VF = Vj*F;
-                    addToPack(gx + nk, VF*rx);
-                    addToPack(gy + nk, VF*ry);
-                    addToPack(gz + nk, VF*rz);
-                }
-                if (Mode != 0)
+                const scalarPack VF = Vj*F;
+                addToPack(gx + nk, VF*rx);
+                addToPack(gy + nk, VF*ry);
+                addToPack(gz + nk, VF*rz);
+                if (Levels)
                 {
                     addToPack(gc + nk, Vj*W);
                 }
@@ -130,8 +126,7 @@ SPH_INLINE void scatterRows
 }
 
 
-// Mode: 0 q, 1 q and s2, 2 e alone
-template<int Mode>
+template<bool Levels>
 SPH_INLINE void gatherRows
 (
     const colourGrid& s,
@@ -152,17 +147,7 @@ SPH_INLINE void gatherRows
             const scalarPack dF
         ) __attribute__((always_inline))
         {
-            if (Mode == 2)
-            {
-                const scalarPack e = loadPack(q.e + nk);
-                const scalarPack eF = e*F;
-                hx += eF*rx;
-                hy += eF*ry;
-                hz += eF*rz;
-                g += e*W;
-                return;
-            }
-            if (Mode == 1)
+            if (Levels)
             {
                 const scalarPack s2 = loadPack(q.s2 + nk);
                 const scalarPack s2F = s2*F;
@@ -189,7 +174,7 @@ SPH_INLINE void gatherRows
 
 // The same loops compiled for AVX-512, where the neighbour search runs
 // on it (a pack is then one register), and for the baseline
-template<int Mode>
+template<bool Levels>
 SPH_TARGET_AVX512 void scatterAvx512
 (
     const colourGrid& s, const vectorField& x, const scalarField& V,
@@ -197,10 +182,10 @@ SPH_TARGET_AVX512 void scatterAvx512
     const colourGradient& g
 )
 {
-    scatterRows<Mode>(s, x, V, order, n, ia, ib, g);
+    scatterRows<Levels>(s, x, V, order, n, ia, ib, g);
 }
 
-template<int Mode>
+template<bool Levels>
 void scatterPortable
 (
     const colourGrid& s, const vectorField& x, const scalarField& V,
@@ -208,27 +193,27 @@ void scatterPortable
     const colourGradient& g
 )
 {
-    scatterRows<Mode>(s, x, V, order, n, ia, ib, g);
+    scatterRows<Levels>(s, x, V, order, n, ia, ib, g);
 }
 
-template<int Mode>
+template<bool Levels>
 SPH_TARGET_AVX512 void gatherAvx512
 (
     const colourGrid& s, const vector& x, const colourWeights& q,
     vector& hq, scalar& gq
 )
 {
-    gatherRows<Mode>(s, x, q, hq, gq);
+    gatherRows<Levels>(s, x, q, hq, gq);
 }
 
-template<int Mode>
+template<bool Levels>
 void gatherPortable
 (
     const colourGrid& s, const vector& x, const colourWeights& q,
     vector& hq, scalar& gq
 )
 {
-    gatherRows<Mode>(s, x, q, hq, gq);
+    gatherRows<Levels>(s, x, q, hq, gq);
 }
 
 } // End anonymous namespace
@@ -248,11 +233,10 @@ void Foam::surfaceTensions::scatterColour
     const colourGradient& g
 )
 {
-    const int mode = !g.gx ? 2 : g.c ? 1 : 0;
     (
         packsInOneRegister
-      ? (mode == 2 ? scatterAvx512<2> : mode ? scatterAvx512<1> : scatterAvx512<0>)
-      : (mode == 2 ? scatterPortable<2> : mode ? scatterPortable<1> : scatterPortable<0>)
+      ? (g.c ? scatterAvx512<true> : scatterAvx512<false>)
+      : (g.c ? scatterPortable<true> : scatterPortable<false>)
     )(s, x, V, order, n, ia, ib, g);
 }
 
@@ -266,48 +250,9 @@ void Foam::surfaceTensions::gatherColour
     scalar& gq
 )
 {
-    const int mode = !q.qx ? 2 : q.s2 ? 1 : 0;
     (
         packsInOneRegister
-      ? (mode == 2 ? gatherAvx512<2> : mode ? gatherAvx512<1> : gatherAvx512<0>)
-      : (mode == 2 ? gatherPortable<2> : mode ? gatherPortable<1> : gatherPortable<0>)
+      ? (q.s2 ? gatherAvx512<true> : gatherAvx512<false>)
+      : (q.s2 ? gatherPortable<true> : gatherPortable<false>)
     )(s, x, q, hq, gq);
-}
-
-
-void Foam::surfaceTensions::addDifference
-(
-    const colourGrid& s,
-    const scalarList& a,
-    const scalarField& in,
-    const label axis,
-    scalarField& out
-)
-{
-    const label n[3] = {s.nx, s.ny, s.nz};
-    const label stride[3] = {s.ny*s.nzPad, s.nzPad, 1};
-    const label len = n[axis], st = stride[axis];
-    const scalar invD = 1/s.D;
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < s.nx; ++i)
-    {
-        for (label j = 0; j < s.ny; ++j)
-        {
-            const label ijk[2] = {i, j};
-            for (label k = 0; k < s.nz; ++k)
-            {
-                const label pos = axis == 2 ? k : ijk[axis];
-                const label nk = s.index(i, j, k);
-                scalar d = 0;
-                forAll(a, t)
-                {
-                    const label sft = t + 1;
-                    const scalar up = pos + sft < len ? in[nk + sft*st] : 0;
-                    const scalar dn = pos - sft >= 0 ? in[nk - sft*st] : 0;
-                    d += a[t]*(up - dn);
-                }
-                out[nk] += invD*d;
-            }
-        }
-    }
 }

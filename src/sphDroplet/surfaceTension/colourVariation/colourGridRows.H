@@ -47,7 +47,7 @@ struct colourGrid
 
 
 //- The node fields of the scatter: the colour gradient by component, and
-//  the colour (null without levels); with gx null, the colour alone
+//  the colour (null without levels)
 struct colourGradient
 {
     scalar* gx;
@@ -58,14 +58,13 @@ struct colourGradient
 
 
 //- The node fields of the gather: q by component, and s2 (null without
-//  levels); or, with qx null, e = dE/dc at the nodes alone
+//  levels)
 struct colourWeights
 {
     const scalar* qx;
     const scalar* qy;
     const scalar* qz;
     const scalar* s2;
-    const scalar* e;
 };
 
 
@@ -85,7 +84,7 @@ void scatterColour
 
 //- hq = sum_k (F q_k + 2 dF (r.q_k) r (+ s2_k F r)) and
 //  gq = sum_k (F r.q_k (+ s2_k W)) over the nodes k within the support of
-//  x, r = y_k - x; with e, hq = sum_k e_k F r and gq = sum_k e_k W
+//  x, r = y_k - x
 void gatherColour
 (
     const colourGrid& s,
@@ -93,18 +92,6 @@ void gatherColour
     const colourWeights& q,
     vector& hq,
     scalar& gq
-);
-
-//- out += sum_s a_s (in(k + s) - in(k - s))/D along the axis (0, 1, 2 =
-//  x, y, z) over the grid's nodes, in = 0 beyond them; its adjoint is
-//  minus itself
-void addDifference
-(
-    const colourGrid& s,
-    const scalarList& a,
-    const scalarField& in,
-    const label axis,
-    scalarField& out
 );
 
 } // End namespace surfaceTensions

@@ -40,7 +40,6 @@ Foam::surfaceTensions::colourVariation::colourVariation
             dict, "deadZone", 0, 0, true, 1, false
         )
     ),
-    differences_(0),
     levelA_(0),
     levelB_(0),
     factor_(0),
@@ -51,25 +50,8 @@ Foam::surfaceTensions::colourVariation::colourVariation
     sphTools::checkKeywords
     (
         dict, {"model", "sigma", "gridSpacing", "threshold", "deadZone", "kernel",
-            "hByDx", "levels", "gridGradient"}
+            "hByDx", "levels"}
     );
-    {
-        const word g(dict.getOrDefault<word>("gridGradient", "kernel"));
-        differences_ = g == "central2" ? 2 : g == "central4" ? 4 : 0;
-        if (!differences_ && g != "kernel")
-        {
-            FatalIOErrorInFunction(dict)
-                << "gridGradient " << g << " in " << dict.name()
-                << ": valid are kernel, central2 and central4"
-                << exit(FatalIOError);
-        }
-        if (differences_ && dict.found("levels"))
-        {
-            FatalIOErrorInFunction(dict)
-                << "levels in " << dict.name() << " needs gridGradient kernel"
-                << exit(FatalIOError);
-        }
-    }
     if (dict.found("levels"))
     {
         const scalarList ab(dict.get<scalarList>("levels"));
@@ -158,14 +140,13 @@ Foam::surfaceTensions::colourVariation::evaluate
             order[fill[bin[j]]++] = j;
         }
     }
-    const bool levels = levelB_ > 0, diff = differences_ > 0;
+    const bool levels = levelB_ > 0;
     const label N = label(nNodes);
     scalarField gx(N, Zero), gy(N, Zero), gz(N, Zero);
-    scalarField c(levels || diff ? N : 0, Zero);
+    scalarField c(levels ? N : 0, Zero);
     const colourGradient G
     {
-        diff ? nullptr : gx.data(), gy.data(), gz.data(),
-        levels || diff ? c.data() : nullptr
+        gx.data(), gy.data(), gz.data(), levels ? c.data() : nullptr
     };
     const label reach = label(std::ceil(rS/D)) + 1, rows = 4;
     #pragma omp parallel for schedule(dynamic)
@@ -178,13 +159,6 @@ Foam::surfaceTensions::colourVariation::evaluate
         (
             s, cloud.x, s.V, order.cdata() + o0, o1 - o0, ia, ib, G
         );
-    }
-    const scalarList a(diff ? differenceWeights() : scalarList());
-    if (diff)
-    {
-        addDifference(s, a, c, 0, gx);
-        addDifference(s, a, c, 1, gy);
-        addDifference(s, a, c, 2, gz);
     }
     s.psi.setSize(N);
     s.qx.setSize(N);
@@ -214,15 +188,6 @@ Foam::surfaceTensions::colourVariation::evaluate
         s.qy[n] = u.y();
         s.qz[n] = u.z();
     }
-    if (diff)
-    {
-        // dE/dc = D^T q = - D q: the differences' adjoint
-        s.e.setSize(N, Zero);
-        addDifference(s, a, s.qx, 0, s.e);
-        addDifference(s, a, s.qy, 1, s.e);
-        addDifference(s, a, s.qz, 2, s.e);
-        s.e.negate();
-    }
     return s;
 }
 
@@ -242,11 +207,10 @@ void Foam::surfaceTensions::colourVariation::gradients
     const label N = cloud.size();
     Dx.setSize(N);
     P.setSize(N);
-    const bool diff = s.e.size();
     const colourWeights q
     {
-        diff ? nullptr : s.qx.cdata(), s.qy.cdata(), s.qz.cdata(),
-        s.s2.size() ? s.s2.cdata() : nullptr, s.e.cdata()
+        s.qx.cdata(), s.qy.cdata(), s.qz.cdata(),
+        s.s2.size() ? s.s2.cdata() : nullptr
     };
     #pragma omp parallel for schedule(static)
     for (label j = 0; j < N; ++j)

@@ -36,12 +36,6 @@ Description
     quadrature's error. f makes E/A = sigma on the half-space cubic lattice
     of the set-up spacing.
 
-    With gridGradient central2 (or central4), G_k is the central
-    difference of second (fourth) order of the nodes' colours c_k instead:
-    the passes then carry c and dE/dc = - D q alone, the adjoint of the
-    differences, and the lattice's ripple of period dx = 2 Delta is not
-    seen.
-
     With levels (a b), G_k = S'(c_k) grad c(y_k), S' = 1 from c = 1 - a to
     a and falling smoothly to 0 at 1 - b and b: E is then the mean area of
     the level sets of c between 1 - b and b only, which lie in the surface
@@ -61,8 +55,6 @@ Description
             threshold   0.01;       // optional: delta h
             deadZone    0;          // optional: delta0 h, below which
                                     // |grad c| costs nothing
-            gridGradient kernel;    // optional: or central2, central4
-                                    // (the nodes' differences)
             levels      (0.8 0.95); // optional: measure only the level
                                     // sets of c from 1 - b to b
             kernel      cubicBSpline; // optional, with hByDx: the colour's
@@ -158,11 +150,6 @@ private:
     scalar threshold_;
     scalar deadZone_;
 
-    //- G_k: 0 the kernel's gradient at the node; 2 or 4 the central
-    //  differences of that order of the nodes' colour, whose passes carry
-    //  one field instead of three
-    label differences_;
-
     //- The level sets measured, a and b (b = 0: all of them)
     scalar levelA_;
     scalar levelB_;
@@ -237,11 +224,7 @@ private:
         scalarField psi;
         scalarField qx, qy, qz; // S' psi'(|G|) G/|G|
         scalarField s2;     // S'' psi'(|G|) G/|G| . grad c (levels only)
-        scalarField e;      // dE/dc_k/(sigma f Delta^3) (differences only)
     };
-
-    //- The differences' weights a_s, s = 1 .. order/2 (a_-s = -a_s)
-    scalarList differenceWeights() const;
 
     virtual void calibrate(const scalar dx, const sphKernel& kernel) const;
 

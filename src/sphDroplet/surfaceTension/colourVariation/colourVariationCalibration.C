@@ -18,46 +18,10 @@ Foam::scalar Foam::surfaceTensions::colourVariation::latticeArea
     const scalar D = dx/m;
     const label nMax = label(std::ceil(rS/dx)) + 1;
     const label aMax = label(std::ceil(4*rS/dx)) + 2;
-    const scalarList aD(differences_ ? differenceWeights() : scalarList());
-    auto cAt = [&](const scalar xn, const scalar y, const scalar z)
-    {
-        scalar cn = 0;
-        for (label a = 0; a <= aMax; ++a)
-        {
-            for (label b = -nMax - 2; b <= nMax + 3; ++b)
-            {
-                for (label c = -nMax - 2; c <= nMax + 3; ++c)
-                {
-                    const vector r(xn + a*dx, y - b*dx, z - c*dx);
-                    if (magSqr(r) < sqr(rS))
-                    {
-                        scalar W, F, dF;
-                        shape_.WFdF(magSqr(r), W, F, dF);
-                        cn += pow3(dx)*W;
-                    }
-                }
-            }
-        }
-        return cn;
-    };
     auto psiAt = [&](const scalar xn, const scalar y, const scalar z)
     {
         vector g(Zero);
         scalar cn = 0;
-        if (differences_)
-        {
-            forAll(aD, t)
-            {
-                const scalar sD = (t + 1)*D;
-                g += (aD[t]/D)*vector
-                (
-                    cAt(xn + sD, y, z) - cAt(xn - sD, y, z),
-                    cAt(xn, y + sD, z) - cAt(xn, y - sD, z),
-                    cAt(xn, y, z + sD) - cAt(xn, y, z - sD)
-                );
-            }
-            return psiOf(mag(g));
-        }
         for (label a = 0; a <= aMax; ++a)
         {
             for (label b = -nMax; b <= nMax + 1; ++b)
@@ -100,16 +64,6 @@ Foam::scalar Foam::surfaceTensions::colourVariation::latticeArea
     // The nodes from kIn to the plane x = dx/2, one on it counting half
     const scalar nInside = 0.5*m - kIn;
     return (sum - bulk*nInside)*pow3(D)/sqr(m*D);
-}
-
-
-Foam::scalarList
-Foam::surfaceTensions::colourVariation::differenceWeights() const
-{
-    return
-        differences_ == 4
-      ? scalarList({scalar(2)/3, scalar(-1)/12})
-      : scalarList({scalar(0.5)});
 }
 
 
